@@ -16,6 +16,7 @@ set(SPH_SOIL_MIN_LAMMPS_VERSION 20250204)
 set(LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS source tree (4Feb2025 or newer); fetched when empty")
 option(SPH_SOIL_TESTS "Build the package's unit tests and register all tests with CTest" ON)
 option(SPH_SOIL_NATIVE "Compile for the build machine's CPU (-march=native)" OFF)
+option(SPH_SOIL_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -69,6 +70,10 @@ if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
 endif()
 if(SPH_SOIL_NATIVE)
   add_compile_options(-march=native)
+endif()
+if(SPH_SOIL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # ---------------------------------------------------------------------------------------
