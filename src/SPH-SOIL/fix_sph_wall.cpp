@@ -89,7 +89,9 @@ void FixSPHWall::init()
   if (!force->pair_match("^sph/solid", 0))
     error->all(FLERR, "Fix sph/wall requires pair_style sph/solid");
 
-  for (auto &fix : modify->get_fix_by_style("^sph/solid"))
+  int material_groupbits = 0;
+  for (auto &fix : modify->get_fix_by_style("^sph/solid")) {
+    material_groupbits |= fix->groupbit;
     if (group->count(igroup) > 0) {
       int overlap = 0;
       for (int i = 0; i < atom->nlocal; i++)
@@ -100,24 +102,34 @@ void FixSPHWall::init()
         error->all(FLERR, "Fix sph/wall {}: its virtual particles are also integrated by fix "
                    "sph/solid {}; keep the two groups apart", id, fix->id);
     }
+  }
 
   // every virtual particle must lie outside the material, and the layers should be deep
   // enough to fill the kernel support of a real particle on the plane
-  tagint inside = MAXTAGINT;
+  // enough to fill the kernel support of a real particle on the plane; and every particle
+  // of the material must lie on its side, else it starts (or, in a later run, ended up)
+  // inside the wall
+  tagint misplaced[2] = {MAXTAGINT, MAXTAGINT};
   double deepest = 0.0;
   for (int i = 0; i < atom->nlocal; i++) {
-    if (!(atom->mask[i] & groupbit)) continue;
     const double d = distance_outside(atom->x[i]);
-    if (d <= 0.0) inside = MIN(inside, atom->tag[i]);
-    deepest = MAX(deepest, d);
+    if (atom->mask[i] & groupbit) {
+      if (d <= 0.0) misplaced[0] = MIN(misplaced[0], atom->tag[i]);
+      deepest = MAX(deepest, d);
+    } else if ((atom->mask[i] & material_groupbits) && !(d < 0.0)) {
+      misplaced[1] = MIN(misplaced[1], atom->tag[i]);
+    }
   }
-  tagint first_inside;
+  tagint first_misplaced[2];
   double all_deepest;
-  MPI_Allreduce(&inside, &first_inside, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  MPI_Allreduce(misplaced, first_misplaced, 2, MPI_LMP_TAGINT, MPI_MIN, world);
   MPI_Allreduce(&deepest, &all_deepest, 1, MPI_DOUBLE, MPI_MAX, world);
-  if (first_inside != MAXTAGINT)
+  if (first_misplaced[0] != MAXTAGINT)
     error->all(FLERR, "Fix sph/wall {}: virtual particle {} lies on the material side of the "
-               "wall plane {} = {}", id, first_inside, "xyz"[axis], plane);
+               "wall plane {} = {}", id, first_misplaced[0], "xyz"[axis], plane);
+  if (first_misplaced[1] != MAXTAGINT)
+    error->all(FLERR, "Fix sph/wall {}: particle {} of the material lies on or behind the "
+               "wall plane {} = {}", id, first_misplaced[1], "xyz"[axis], plane);
   const double support = force->pair->cutforce;
   if (group->count(igroup) > 0 && all_deepest < 0.75 * support && comm->me == 0)
     error->warning(FLERR, "Fix sph/wall {}: virtual layers reach {:.4g} below the plane, less "

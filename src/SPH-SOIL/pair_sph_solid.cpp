@@ -42,6 +42,12 @@ constexpr int GRADIENT = 0, NGRADIENT = 9, MOMENT = 9;
 constexpr int PTERM = 0, RTERM = 9;
 constexpr int PAIR_BLOCK = 16;    // neighbours computed together in one SIMD loop
 constexpr double VISCOSITY_GUARD = 0.01;    // Monaghan's 0.01 h^2 against coincident pairs
+// below h = dp the support holds only nearest neighbours; far above it the cubic spline
+// pairs particles up (the pairing instability)
+constexpr double MIN_H_OVER_DX = 1.0, MAX_H_OVER_DX = 3.0;
+// dp and the particles' own size m/rho must agree within this factor: dp sets the kernel
+// width, so a unit slip in either silently changes the model
+constexpr double SPACING_TOLERANCE = 2.0;
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -122,8 +128,9 @@ void PairSPHSolid::settings(int narg, char **arg)
     if (strcmp(arg[iarg], "hdx") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style sph/solid hdx", error);
       h_over_dx = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!(h_over_dx > 0.0))
-        error->all(FLERR, "Pair style sph/solid: hdx {} must be > 0", arg[iarg + 1]);
+      if (!(h_over_dx >= MIN_H_OVER_DX && h_over_dx <= MAX_H_OVER_DX))
+        error->all(FLERR, "Pair style sph/solid: hdx {} must lie in [{}, {}]", arg[iarg + 1],
+                   MIN_H_OVER_DX, MAX_H_OVER_DX);
       iarg += 2;
     } else if (strcmp(arg[iarg], "viscosity") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style sph/solid viscosity", error);
@@ -153,8 +160,8 @@ void PairSPHSolid::settings(int narg, char **arg)
         artificial_stress_flag = 1;
         stress_epsilon = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
         stress_exponent = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
-        if (!(stress_epsilon > 0.0))
-          error->all(FLERR, "Pair style sph/solid: artificial_stress epsilon {} must be > 0",
+        if (!(stress_epsilon > 0.0 && stress_epsilon <= 1.0))
+          error->all(FLERR, "Pair style sph/solid: artificial_stress epsilon {} must lie in (0, 1]",
                      arg[iarg + 1]);
         if (stress_exponent < 1 || stress_exponent > 16)
           error->all(FLERR, "Pair style sph/solid: artificial_stress exponent {} must be 1 to 16",
@@ -208,7 +215,7 @@ void PairSPHSolid::setup_kernel()
 
 void PairSPHSolid::coeff(int narg, char **arg)
 {
-  if (narg < 4) utils::missing_cmd_args(FLERR, "pair_coeff sph/solid", error);
+  if (narg < 3) utils::missing_cmd_args(FLERR, "pair_coeff sph/solid", error);
   if (!allocated) allocate();
 
   int ilo, ihi, jlo, jhi;
@@ -223,14 +230,19 @@ void PairSPHSolid::coeff(int narg, char **arg)
   ElasticMaterial m;
   double strength = 0.0;
   if (strcmp(arg[2], "file") == 0) {
-    if (narg != 5)
-      error->all(FLERR, "Pair coeff sph/solid: expected 'pair_coeff I I file <file> <material>'");
+    if (narg < 5) utils::missing_cmd_args(FLERR, "pair_coeff sph/solid file", error);
+    if (narg > 5)
+      error->all(FLERR, "Pair coeff sph/solid: unexpected argument {} after 'file <file> "
+                 "<material>'", arg[5]);
     read_material_file(arg[3], arg[4], m, strength);
   } else {
-    if (narg != 5 && narg != 6)
+    if (narg < 5)
       error->all(FLERR,
                  "Pair coeff sph/solid: expected 'pair_coeff I I E nu rho0 [sigma_t]', got {} "
                  "arguments", narg);
+    if (narg > 6)
+      error->all(FLERR, "Pair coeff sph/solid: unexpected argument {} after "
+                 "'E nu rho0 sigma_t'", arg[6]);
     m.youngs_modulus = utils::numeric(FLERR, arg[2], false, lmp);
     m.poisson_ratio = utils::numeric(FLERR, arg[3], false, lmp);
     m.reference_density = utils::numeric(FLERR, arg[4], false, lmp);
@@ -358,6 +370,19 @@ void PairSPHSolid::check_atoms()
   if (all_bad[2] != MAXTAGINT)
     error->all(FLERR, "Pair style sph/solid: atom {} has a type without pair_coeff material",
                all_bad[2]);
+
+  double local_volume = 0.0, volume = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) local_volume += rmass[i] / rho[i];
+  MPI_Allreduce(&local_volume, &volume, 1, MPI_DOUBLE, MPI_SUM, world);
+  if (atom->natoms > 0) {
+    const int dim = domain->dimension;
+    const double particle_size = std::pow(volume / static_cast<double>(atom->natoms), 1.0 / dim);
+    if (!(spacing <= SPACING_TOLERANCE * particle_size &&
+          particle_size <= SPACING_TOLERANCE * spacing))
+      error->all(FLERR, "Pair style sph/solid: particle spacing dp = {:.6g} disagrees with the "
+                 "particles' size (m/rho)^(1/{}) = {:.6g}; dp must be the spacing the masses "
+                 "were set for", spacing, dim, particle_size);
+  }
 }
 
 /* ---------------------------------------------------------------------- */

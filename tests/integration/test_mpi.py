@@ -1,4 +1,5 @@
-"""1, 2 and 3 MPI ranks on different processor grids, newton on and off: the same elastic run."""
+"""1, 2 and 3 MPI ranks on different processor grids, newton on and off, and OpenMP threads:
+the same elastic run."""
 
 import numpy as np
 import pytest
@@ -40,10 +41,11 @@ run             200
 """
 
 
-def final_state(lmp_run, nprocs, newton, correction, grid="* * *"):
+def final_state(lmp_run, nprocs, newton, correction, grid="* * *", extra_args=()):
     px, py, pz = grid.split()
     lmp_run.script(INPUT, variables={"newton": newton, "correction": correction,
-                                     "px": px, "py": py, "pz": pz}, nprocs=nprocs)
+                                     "px": px, "py": py, "pz": pz}, nprocs=nprocs,
+                   extra_args=extra_args)
     frames = list(dump_frames(lmp_run.workdir / "final.dump"))
     step, _, data = frames[-1]
     assert step == 200
@@ -70,3 +72,19 @@ def test_ranks_and_newton_agree(lmp_run, correction):
             c = f"c_s[{k}]"
             assert np.abs(other[c] - reference[c]).max() <= 1e-8 * stress_scale, (nprocs, grid, c)
         assert np.abs(other["c_s[7]"] - reference["c_s[7]"]).max() <= 1e-8 * 1330    # density
+
+
+@pytest.mark.parametrize("ranks", [1, 2])
+def test_openmp_variant_agrees(lmp_run, ranks):
+    """pair sph/solid/omp on two threads (and on two ranks of two threads) against the serial
+    style: the threads only reorder sums."""
+    reference = final_state(lmp_run, 1, "on", "yes")
+    stress_scale = max(np.abs(reference[c]).max() for c in ("c_s[1]", "c_s[3]", "c_s[4]"))
+    threaded = final_state(lmp_run, ranks, "on", "yes", extra_args=("-sf", "omp", "-pk", "omp", "2"))
+    log = (lmp_run.workdir / "log.lammps").read_text()
+    assert "pair sph/solid/omp" in log and "set 2 OpenMP thread(s) per MPI task" in log
+    for c in ("xu", "yu", "zu"):
+        assert np.abs(threaded[c] - reference[c]).max() <= 1e-8 * np.abs(reference[c]).max()
+    for k in range(1, 7):
+        c = f"c_s[{k}]"
+        assert np.abs(threaded[c] - reference[c]).max() <= 1e-8 * stress_scale, c

@@ -86,3 +86,26 @@ def test_with_artificial_stress_five_periods_are_stable(lmp_run):
     assert thermo["Time"][-1] >= 5.0 * T_THEORY * 0.999
     period, _ = tip_period(lmp_run.workdir)
     assert period is not None    # still oscillating after five periods
+
+
+def test_three_dimensional_plate_matches_plane_strain(lmp_run, tmp_path):
+    """The plate in 3D, periodic across its width, is a plane-strain plate: its period at
+    H/10 agrees with the 2D one within 1 %, and neither loses more than 5 % of its energy in
+    two periods.  Both use the rigid clamp.  What this does not show (doc/plate.md): the 3%
+    of theory, which the 2D plate reaches at H/20 and the 3D one does not: at H/20, and at
+    H/10 with the virtual-particle clamp, the 3D plate loses energy in bursts from the
+    clamped root, an open defect."""
+    periods = {}
+    for dim in (2, 3):
+        run = type(lmp_run)(tmp_path / f"dim{dim}")
+        run.workdir.mkdir()
+        run(PLATE, variables={"dim": dim, "resolution": 10, "periods": 2.3, "clamp": "rigid"},
+            nprocs=2)
+        periods[dim], crossings = tip_period(run.workdir)
+        assert periods[dim] is not None, f"{dim}D: too few tip zero crossings: {crossings}"
+        energy = thermo_runs(run.workdir / "log.lammps")[-1]["TotEng"]
+        print(f"{dim}D: period {periods[dim]:.5f} s ({100 * (periods[dim] / T_THEORY - 1):+.2f} % "
+              f"of theory), energy {100 * (energy[-1] / energy[0] - 1):+.2f} %")
+        assert energy.max() / energy[0] - 1.0 < 0.05
+        assert energy[-1] / energy[0] > 0.95
+    assert periods[3] == pytest.approx(periods[2], rel=0.01)
