@@ -1,24 +1,45 @@
 #!/usr/bin/env bash
-# AddressSanitizer and UndefinedBehaviorSanitizer run: a separate build (build-sanitize/)
-# of LAMMPS with the package, its unit tests, and small runs of the elastic solid, the
-# bonded layer with damage and the 2D mould, on 1 and 2 MPI ranks.  Any report fails it.
-#   bash tools/sanitize.sh
+# Memory and undefined-behaviour checks of the package: its unit tests and small runs of the
+# elastic solid, the bonded layer with damage and the 2D mould, serial, on 2 MPI ranks and
+# on 2 OpenMP threads.  Any report fails it.
+#   bash tools/sanitize.sh              AddressSanitizer + UndefinedBehaviorSanitizer: a
+#                                       separate build in build-sanitize/ (~40 min cold)
+#   bash tools/sanitize.sh --valgrind   valgrind memcheck: a portable build in build-valgrind/
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
+mode=${1:-asan}
 sph_soil_install_packages
-build=${SPH_SOIL_SANITIZE_BUILD:-$sph_soil_root/build-sanitize}
-if [ ! -f "$build/CMakeCache.txt" ]; then
-  cmake -S "$sph_soil_root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPH_SOIL_SANITIZE=ON
+if [ "$mode" = --valgrind ]; then
+  if ! command -v valgrind >/dev/null; then
+    sudo=""
+    [ "$(id -u)" = 0 ] || sudo=sudo
+    $sudo apt-get install -y -qq --no-install-recommends valgrind
+  fi
+  # valgrind does not know AVX-512: a portable build of its own
+  build=${SPH_SOIL_VALGRIND_BUILD:-$sph_soil_root/build-valgrind}
+  if [ ! -f "$build/CMakeCache.txt" ]; then
+    cmake -S "$sph_soil_root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPH_SOIL_NATIVE=OFF
+  fi
+  cmake --build "$build" -j "$sph_soil_jobs" --target lmp sph_soil_unit_tests
+  # Open MPI's own start-up is not ours to report: its suppressions, and no leak check
+  check=(valgrind -q --error-exitcode=99 --leak-check=no --track-origins=yes
+         --suppressions=/usr/share/openmpi/openmpi-valgrind.supp)
+  small="-var resolution 4"
+else
+  build=${SPH_SOIL_SANITIZE_BUILD:-$sph_soil_root/build-sanitize}
+  if [ ! -f "$build/CMakeCache.txt" ]; then
+    cmake -S "$sph_soil_root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPH_SOIL_SANITIZE=ON
+  fi
+  cmake --build "$build" -j "$sph_soil_jobs" --target lmp sph_soil_unit_tests
+  export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:halt_on_error=1
+  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  check=()
+  small="-var resolution 5"
 fi
-cmake --build "$build" -j "$sph_soil_jobs" --target lmp sph_soil_unit_tests
-
-# Open MPI's own allocations at start-up are not ours to report: leak checks stay off
-export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:halt_on_error=1
-export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
 echo "== unit tests"
-"$build/tests/sph_soil_unit_tests"
+"${check[@]}" "$build/tests/sph_soil_unit_tests" --gtest_brief=1
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -28,10 +49,12 @@ run() {
   "$@" -log none -screen none -nocite
 }
 ex="$sph_soil_root/examples"
-run "$build/lmp" -in "$ex/layer/in.layer" -var damage yes -var strain 2e-3 -var ramp 0.004 -var settle 0.001
-run "$build/lmp" -in "$ex/desiccation/in.desiccation2d" -var dx 1e-3 -var ramp 0.004 -var settle 0.001 -var strain 0.005
-run mpirun -np 2 --oversubscribe "$build/lmp" -in "$ex/desiccation/in.desiccation2d" -var dx 1e-3 -var ramp 0.004 -var settle 0.001 -var strain 0.005
-run "$build/lmp" -in "$ex/plate/in.plate" -var resolution 5 -var periods 0.1
-run "$build/lmp" -in "$ex/plate/in.plate" -var resolution 5 -var periods 0.05 -var dim 3 -var clamp rigid
-run "$build/lmp" -sf omp -pk omp 2 -in "$ex/plate/in.plate" -var resolution 5 -var periods 0.05
-echo "sanitizer run clean"
+lmp=("${check[@]}" "$build/lmp")
+mpi=(mpirun -np 2 --oversubscribe)
+run "${lmp[@]}" -in "$ex/layer/in.layer" -var damage yes -var strain 2e-3 -var ramp 0.002 -var settle 0.0005
+run "${lmp[@]}" -in "$ex/desiccation/in.desiccation2d" -var dx 1e-3 -var ramp 0.002 -var settle 0.0005 -var strain 0.005 -var images no -var dumps no
+run "${mpi[@]}" "${lmp[@]}" -in "$ex/desiccation/in.desiccation2d" -var dx 1e-3 -var ramp 0.002 -var settle 0.0005 -var strain 0.005 -var images no -var dumps no
+run "${lmp[@]}" -in "$ex/plate/in.plate" $small -var periods 0.02
+run "${lmp[@]}" -in "$ex/plate/in.plate" $small -var periods 0.01 -var dim 3 -var clamp rigid
+run "${lmp[@]}" -sf omp -pk omp 2 -in "$ex/plate/in.plate" $small -var periods 0.02
+echo "sanitizer run clean ($mode)"

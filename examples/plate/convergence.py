@@ -3,11 +3,12 @@
 dx = H/5, H/10, H/20 (2D and 3D) and for the method's options, written as a table and a chart
 into doc/.
 
-    /usr/bin/python3 convergence.py                 # the default set, ~30 minutes on 2 cores
+    /usr/bin/python3 convergence.py                 # the default set, ~45 minutes on 2 cores
     /usr/bin/python3 convergence.py --quick         # 2D only
 
-Each case runs examples/plate/in.plate for 2.05 periods; the period comes from the tip's zero
-crossings (tools/sphsoil/plate.py), the cost is LAMMPS's loop time.
+Each case runs examples/plate/in.plate (or in.plate_tlsph, the MACHDYN peer) for 2.3
+periods; the period comes from the tip's zero crossings (tools/sphsoil/plate.py), the cost
+is LAMMPS's loop time.
 """
 
 import argparse
@@ -36,30 +37,46 @@ CASES = (
        for r in (10, 20)]
     + [dict(DEFAULT, dim=2, resolution=r, clamp="rigid", label="2D, rigid clamp")
        for r in (10, 20)]
+    + [dict(dim=2, resolution=r, script="in.plate_tlsph", label="2D, MACHDYN smd/tlsph")
+       for r in (5, 10)]
 )
+# long enough for four tip zero crossings (two periods) with a period up to 12 % long
+PERIODS = 2.3
 
 
 def run(case, args, folder):
     folder.mkdir(parents=True, exist_ok=True)
-    variables = {k: v for k, v in case.items() if k != "label"}
-    variables["periods"] = 2.05
-    cmd = [args.lmp, "-in", str(HERE / "in.plate"), "-log", "log.lammps", "-screen", "none",
-           "-nocite"]
+    variables = {k: v for k, v in case.items() if k not in ("label", "script")}
+    variables["periods"] = PERIODS
+    script = HERE / case.get("script", "in.plate")
+    cmd = [args.lmp, "-in", str(script), "-log", "log.lammps", "-screen", "none", "-nocite"]
     for k, v in variables.items():
         cmd += ["-var", k, str(v)]
     if args.np > 1:
         cmd = ["mpirun", "-np", str(args.np), "--oversubscribe"] + \
               (["--allow-run-as-root"] if os.geteuid() == 0 else []) + cmd
-    subprocess.run(cmd, cwd=folder, check=True, env=dict(os.environ, OMP_NUM_THREADS="1"))
+    log = folder / "log.lammps"
+    if not (args.reuse and log.exists() and "Total wall time" in log.read_text()):
+        subprocess.run(cmd, cwd=folder, check=True, env=dict(os.environ, OMP_NUM_THREADS="1"))
     t, y = np.loadtxt(folder / "tip.dat", unpack=True)
-    period, _ = period_from_crossings(np.r_[0.0, t[1:]], np.r_[0.0, y[1:]], min_crossings=4)
+    # two periods (four crossings) where the run holds them, else the one period it holds
+    for crossings in (4, 3):
+        period, _ = period_from_crossings(np.r_[0.0, t[1:]], np.r_[0.0, y[1:]],
+                                          min_crossings=crossings)
+        if period is not None:
+            break
+    if period is None:
+        raise RuntimeError(f"{folder}: the tip crossed zero fewer than 3 times")
     return {"period": period, "error": period / theory_period() - 1.0,
-            "wall": sum(loop_times(folder / "log.lammps")), "ranks": args.np}
+            "wall": sum(loop_times(log)), "ranks": args.np, "crossings": crossings}
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="2D cases only")
+    parser.add_argument("--no-tlsph", action="store_true", help="leave out the smd/tlsph peer")
+    parser.add_argument("--reuse", action="store_true",
+                        help="keep the results of cases whose runs finished before")
     parser.add_argument("--np", type=int, default=2)
     parser.add_argument("--lmp", default=str(ROOT / "build" / "lmp"))
     parser.add_argument("--out", default=str(HERE / "out" / "convergence"))
@@ -71,7 +88,10 @@ def main():
     for case in CASES:
         if args.quick and case["dim"] == 3:
             continue
-        name = "_".join(f"{k}{v}" for k, v in case.items() if k != "label")
+        if args.no_tlsph and "script" in case:
+            continue
+        name = "_".join(f"{k}{v}" for k, v in case.items() if k not in ("label", "script"))
+        name += "_tlsph" if "script" in case else ""
         result = run(case, args, pathlib.Path(args.out) / name)
         rows.append(dict(case, **result))
         print(f"{case['label']}, H/{case['resolution']}: period {result['period']:.5f} s, "
