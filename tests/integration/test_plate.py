@@ -109,3 +109,21 @@ def test_three_dimensional_plate_matches_plane_strain(lmp_run, tmp_path):
         assert energy.max() / energy[0] - 1.0 < 0.05
         assert energy[-1] / energy[0] > 0.95
     assert periods[3] == pytest.approx(periods[2], rel=0.01)
+
+
+def test_three_dimensional_bending_needs_the_stronger_artificial_stress(lmp_run, tmp_path):
+    """In 3D the plate at H/10 with the virtual-particle clamp goes tensile-unstable at its
+    root with Gray's eps = 0.3 (a fifth of its energy gone by a third of a period); with
+    eps = 0.5 it keeps its energy.  The failure is asserted so that a change which cures
+    (or worsens) it is seen."""
+    energies = {}
+    for eps in (0.3, 0.5):
+        run = type(lmp_run)(tmp_path / f"eps{eps}")
+        run.workdir.mkdir()
+        run(PLATE, variables={"dim": 3, "resolution": 10, "periods": 0.35, "eps": eps},
+            nprocs=2)
+        energy = thermo_runs(run.workdir / "log.lammps")[-1]["TotEng"]
+        energies[eps] = energy[-1] / energy[0]
+        print(f"eps {eps}: energy after 0.35 periods {100 * (energies[eps] - 1):+.1f} %")
+    assert energies[0.3] < 0.85
+    assert 0.97 < energies[0.5] < 1.03
