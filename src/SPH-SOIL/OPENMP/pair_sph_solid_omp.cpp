@@ -109,31 +109,31 @@ void PairSPHSolidOMP::gradient_loops()
 
 void PairSPHSolidOMP::force_term_loops()
 {
-  const int nthreads = comm->nthreads;
-  const int nlocal = atom->nlocal;
-#if defined(_OPENMP)
-#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(nlocal)
-#endif
-  {
-    int from, to, tid;
-    loop_setup_thr(from, to, tid, nlocal, nthreads);
-    compute_force_terms(from, to);
-  }
+  threaded_over_local_atoms(&PairSPHSolidOMP::compute_force_terms);
 }
 
 /* ---------------------------------------------------------------------- */
 
 void PairSPHSolidOMP::correction_loops()
 {
+  threaded_over_local_atoms(&PairSPHSolidOMP::correct_gradients);
+}
+
+/* ----------------------------------------------------------------------
+   a per-atom loop of the base style over the local atoms, split among threads
+------------------------------------------------------------------------- */
+
+void PairSPHSolidOMP::threaded_over_local_atoms(void (PairSPHSolidOMP::*loop)(int, int))
+{
   const int nthreads = comm->nthreads;
   const int nlocal = atom->nlocal;
 #if defined(_OPENMP)
-#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(nlocal)
+#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(nlocal, loop)
 #endif
   {
     int from, to, tid;
     loop_setup_thr(from, to, tid, nlocal, nthreads);
-    correct_gradients(from, to);
+    (this->*loop)(from, to);
   }
 }
 

@@ -41,6 +41,7 @@ class PairSPHSolidOMP : public PairSPHSolid, public ThrOMP {
   std::vector<double *> thread_drho;
   int thread_nmax;
 
+  void threaded_over_local_atoms(void (PairSPHSolidOMP::*loop)(int, int));
   void grow_thread_arrays(int nthreads);
   void free_thread_arrays();
 };
