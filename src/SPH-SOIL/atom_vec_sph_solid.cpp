@@ -6,6 +6,10 @@
 #include "atom_vec_sph_solid.h"
 
 #include "atom.h"
+#include "domain.h"
+#include "fix.h"
+#include "modify.h"
+#include "sph_damage.h"
 
 #include <cfloat>
 #include <cmath>
@@ -13,11 +17,25 @@
 using namespace LAMMPS_NS;
 
 namespace {
-// Names understood by compute property/atom (and so by dump custom), in this order
-const char *const property_names[] = {"rho", "drho", "damage", "sxx", "syy", "szz",
-                                      "sxy", "sxz", "syz", "x0", "y0", "z0"};
+// Names understood by compute property/atom (and so by dump custom), in this order: sxx ...
+// are the stress a particle carries, sxx_eff ... the stored field (under the crack band
+// model of fix sph/damage the effective stress, of which a particle carries the part its
+// damage leaves; otherwise the same)
+const char *const property_names[] = {"rho",     "drho",    "damage",  "sxx",     "syy",
+                                      "szz",     "sxy",     "sxz",     "syz",     "x0",
+                                      "y0",      "z0",      "sxx_eff", "syy_eff", "szz_eff",
+                                      "sxy_eff", "sxz_eff", "syz_eff"};
 constexpr int nproperties = sizeof(property_names) / sizeof(property_names[0]);
-enum { RHO = 0, DRHO, DAMAGE, STRESS_FIRST, STRESS_LAST = STRESS_FIRST + 5, X0_FIRST };
+enum {
+  RHO = 0,
+  DRHO,
+  DAMAGE,
+  STRESS_FIRST,
+  STRESS_LAST = STRESS_FIRST + 5,
+  X0_FIRST,
+  X0_LAST = X0_FIRST + 2,
+  STORED_FIRST
+};
 
 // read_data rejects subnormal numbers: values below DBL_MIN in magnitude are written as zero
 void flush_subnormal(double **buf, int n, int first, int last)
@@ -49,8 +67,9 @@ AtomVecSPHSolid::AtomVecSPHSolid(LAMMPS *lmp) : AtomVec(lmp)
   fields_comm = {"rho"};
   fields_comm_vel = {"rho"};
   fields_reverse = {};
-  fields_border = {"rmass", "rho"};
-  fields_border_vel = {"rmass", "rho"};
+  // damage reaches ghosts: where cracks cut pairs, the pair style reads it there
+  fields_border = {"rmass", "rho", "damage"};
+  fields_border_vel = {"rmass", "rho", "damage"};
   fields_exchange = {"rmass", "rho", "x0", "smd_stress", "damage"};
   fields_restart = {"rmass", "rho", "x0", "smd_stress", "damage"};
   fields_create = {"rmass", "rho", "drho", "x0", "smd_stress", "damage"};
@@ -154,6 +173,8 @@ void AtomVecSPHSolid::pack_property_atom(int index, double *buf, int nvalues, in
 {
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
+  const bool split = stress_is_effective();
+  const bool planar = domain->dimension == 2;
 
   for (int i = 0, n = 0; i < nlocal; i++, n += nvalues) {
     if (!(mask[i] & groupbit)) {
@@ -163,7 +184,31 @@ void AtomVecSPHSolid::pack_property_atom(int index, double *buf, int nvalues, in
     if (index == RHO) buf[n] = rho[i];
     else if (index == DRHO) buf[n] = drho[i];
     else if (index == DAMAGE) buf[n] = damage[i];
-    else if (index <= STRESS_LAST) buf[n] = stress[i][index - STRESS_FIRST];
-    else buf[n] = x0[i][index - X0_FIRST];
+    else if (index <= STRESS_LAST) {
+      double carried[6];
+      const double d = split ? damage[i] : 0.0;
+      if (planar) SPHSoil::degrade_tension<2>(stress[i], d, carried);
+      else SPHSoil::degrade_tension<3>(stress[i], d, carried);
+      buf[n] = carried[index - STRESS_FIRST];
+    } else if (index <= X0_LAST) {
+      buf[n] = x0[i][index - X0_FIRST];
+    } else {
+      buf[n] = stress[i][index - STORED_FIRST];
+    }
   }
+}
+
+/* ----------------------------------------------------------------------
+   under the crack band model of fix sph/damage the stress field is the
+   effective stress
+------------------------------------------------------------------------- */
+
+bool AtomVecSPHSolid::stress_is_effective() const
+{
+  for (auto &fix : modify->get_fix_by_style("^sph/damage")) {
+    int dim = 0;
+    auto effective = static_cast<int *>(fix->extract("effective_stress", dim));
+    if (effective && *effective) return true;
+  }
+  return false;
 }

@@ -32,6 +32,8 @@ class AtomVecSPHSolid : virtual public AtomVec {
  private:
   double **x, **x0, **stress;
   double *rmass, *rho, *drho, *damage;
+
+  bool stress_is_effective() const;
 };
 
 }    // namespace LAMMPS_NS

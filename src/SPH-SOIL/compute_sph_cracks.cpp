@@ -30,6 +30,9 @@ using namespace LAMMPS_NS;
 
 namespace {
 constexpr double BIG = 1.0e300;
+// a particle is cracked from this damage on (as for fix sph/damage; the exponential law of
+// the crack band never reaches 1)
+constexpr double CRACKED_DAMAGE = 0.99;
 enum { CRACKS = 0, SPACING, DAMAGED_FRACTION, TIP_UPLIFT, NVALUES };
 // per bin: top particles, damaged top particles, summed vertical displacement of the top
 constexpr int PER_BIN = 3;
@@ -136,13 +139,13 @@ void ComputeSPHCracks::compute_vector()
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     local_damaged[0] += 1.0;
-    if (damage[i] >= 1.0) local_damaged[1] += 1.0;
+    if (damage[i] >= CRACKED_DAMAGE) local_damaged[1] += 1.0;
     if (x0[i][up] < top - 0.5 * bin_width) continue;
     const int bin = MIN(nbins - 1, static_cast<int>((x0[i][along] - lo) / bin_width));
     double unwrapped[3];
     domain->unmap(x[i], image[i], unwrapped);
     local_counts[PER_BIN * bin] += 1.0;
-    if (damage[i] >= 1.0) local_counts[PER_BIN * bin + 1] += 1.0;
+    if (damage[i] >= CRACKED_DAMAGE) local_counts[PER_BIN * bin + 1] += 1.0;
     local_counts[PER_BIN * bin + 2] += unwrapped[up] - x0[i][up];
   }
   MPI_Allreduce(local_counts.data(), counts.data(), PER_BIN * nbins, MPI_DOUBLE, MPI_SUM, world);

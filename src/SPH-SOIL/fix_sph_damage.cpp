@@ -3,46 +3,97 @@
    This software is distributed under the GNU General Public License v2.
 ------------------------------------------------------------------------- */
 
-// Tensile damage of the paper's section 2.2.  Fix sph/solid applies the criterion after
-// each stress update (sph_damage.h); this fix names the group it acts on, holds the
-// tensile strength per type and reports the damaged fraction.  Damage lives in the atom
-// style's per-atom field, so it migrates with atoms and is kept in restart and data files.
+// Tensile damage of the particles of a group, in one of two models (sph_damage.h):
+//   softening: a crack band with a fracture energy.  The atoms' stress is then their
+//     effective stress and their damage the history: the stress they carry, the effective
+//     stress less d times its tensile part, follows from the two (pair sph/solid and the
+//     atom style's outputs derive it), so that restart and data files hold the whole state.
+//     Cracks cut the pair interactions (pair sph/solid, sph_crack.h).
+//   brittle: the paper's rule of section 2.2, on the stress itself.
+// Fix sph/solid advances the stress and calls update() after it each step.
 
 #include "fix_sph_damage.h"
 
 #include "atom.h"
+#include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "modify.h"
 #include "pair_sph_solid.h"
+#include "sph_elastic.h"
 
+#include <cmath>
 #include <cstring>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
+using namespace SPHSoil;
+
+namespace {
+// l_c = 1.7 dp: the width over which a crack dissipates, measured on a bar pulled apart at
+// three resolutions (doc/fracture.md)
+constexpr double DEFAULT_BAND_FACTOR = 1.7;
+constexpr double MAX_BAND_FACTOR = 100.0;
+// a particle counts as cracked from this damage on (the exponential law never reaches 1)
+constexpr double CRACKED_DAMAGE = 0.99;
+enum { DAMAGED = 0, DAMAGED_FRACTION, CRACKED, DISSIPATED, NVALUES };
+}    // namespace
 
 /* ----------------------------------------------------------------------
-   fix ID group sph/damage [strength types value] ... [residual keep|release]
+   fix ID group sph/damage [model softening|brittle] [law linear|exponential]
+       [strength types sigma_t] [energy types G_f] [band factor] [cut yes|no]
+       [residual keep|release]
 ------------------------------------------------------------------------- */
 
 FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), keep_residual(false)
+    Fix(lmp, narg, arg), model(Model::SOFTENING), law(SofteningLaw::LINEAR),
+    band_factor(DEFAULT_BAND_FACTOR), cut_pairs(-1), effective_stress(0), keep_residual(false),
+    band_width(0.0), released(0.0), pair(nullptr)
 {
   if (!atom->style_match("sph/solid"))
     error->all(FLERR, "Fix sph/damage requires atom_style sph/solid");
-  overrides.assign(atom->ntypes + 1, 0.0);
+  strength_overrides.assign(atom->ntypes + 1, 0.0);
+  energy_overrides.assign(atom->ntypes + 1, 0.0);
 
+  int residual_given = 0;
   int iarg = 3;
   while (iarg < narg) {
-    if (strcmp(arg[iarg], "strength") == 0) {
+    if (strcmp(arg[iarg], "model") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage model", error);
+      if (strcmp(arg[iarg + 1], "softening") == 0) model = Model::SOFTENING;
+      else if (strcmp(arg[iarg + 1], "brittle") == 0) model = Model::BRITTLE;
+      else
+        error->all(FLERR, "Fix sph/damage: model {} must be 'softening' or 'brittle'",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "law") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage law", error);
+      if (strcmp(arg[iarg + 1], "linear") == 0) law = SofteningLaw::LINEAR;
+      else if (strcmp(arg[iarg + 1], "exponential") == 0) law = SofteningLaw::EXPONENTIAL;
+      else
+        error->all(FLERR, "Fix sph/damage: law {} must be 'linear' or 'exponential'",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "strength") == 0) {
       if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage strength", error);
-      int lo, hi;
-      utils::bounds(FLERR, arg[iarg + 1], 1, atom->ntypes, lo, hi, error);
-      const double value = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      if (!(value > 0.0))
-        error->all(FLERR, "Fix sph/damage: strength {} must be > 0", arg[iarg + 2]);
-      for (int t = lo; t <= hi; t++) overrides[t] = value;
+      parse_per_type("strength", arg[iarg + 1], arg[iarg + 2], strength_overrides);
       iarg += 3;
+    } else if (strcmp(arg[iarg], "energy") == 0) {
+      if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage energy", error);
+      parse_per_type("energy", arg[iarg + 1], arg[iarg + 2], energy_overrides);
+      iarg += 3;
+    } else if (strcmp(arg[iarg], "band") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage band", error);
+      band_factor = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(band_factor > 0.0 && band_factor <= MAX_BAND_FACTOR))
+        error->all(FLERR, "Fix sph/damage: band {} must lie in (0, {}] particle spacings",
+                   arg[iarg + 1], MAX_BAND_FACTOR);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "cut") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage cut", error);
+      cut_pairs = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
     } else if (strcmp(arg[iarg], "residual") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage residual", error);
       if (strcmp(arg[iarg + 1], "keep") == 0) keep_residual = true;
@@ -50,18 +101,56 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
       else
         error->all(FLERR, "Fix sph/damage: residual {} must be 'keep' or 'release'",
                    arg[iarg + 1]);
+      residual_given = 1;
       iarg += 2;
     } else {
       error->all(FLERR, "Fix sph/damage: unknown keyword {}", arg[iarg]);
     }
   }
+  if (model == Model::SOFTENING && residual_given)
+    error->all(FLERR, "Fix sph/damage: 'residual' belongs to model brittle; the softening "
+               "model keeps the compressive part of a cracked particle's stress");
+  // the paper's rule cuts nothing unless asked; the crack band cuts pairs unless told not to
+  if (cut_pairs < 0) cut_pairs = model == Model::SOFTENING ? 1 : 0;
+  effective_stress = model == Model::SOFTENING;
+
+  // the atoms' stress means one thing in a run: both models at once are refused
+  for (auto &fix : modify->get_fix_by_style("^sph/damage")) {
+    if (strcmp(fix->id, id) == 0) continue;    // the fix this one replaces
+    int dim = 0;
+    auto other = static_cast<int *>(fix->extract("effective_stress", dim));
+    if (other && *other != effective_stress)
+      error->all(FLERR, "Fix sph/damage {}: fix sph/damage {} runs the other model; one run "
+                 "takes one damage model", id, fix->id);
+  }
 
   scalar_flag = 1;
   vector_flag = 1;
-  size_vector = 2;
+  size_vector = NVALUES;
   global_freq = 1;
   extscalar = 0;
-  extvector = 0;
+  extlist = new int[NVALUES]{1, 0, 1, 1};
+  restart_global = 1;    // the energy the paper's rule has taken away
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixSPHDamage::~FixSPHDamage()
+{
+  delete[] extlist;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHDamage::parse_per_type(const char *keyword, const char *types, const char *text,
+                                  std::vector<double> &values)
+{
+  int lo, hi;
+  utils::bounds(FLERR, types, 1, atom->ntypes, lo, hi, error);
+  const double value = utils::numeric(FLERR, text, false, lmp);
+  if (!(value > 0.0) || !std::isfinite(value))
+    error->all(FLERR, "Fix sph/damage: {} {} must be > 0", keyword, text);
+  for (int t = lo; t <= hi; t++) values[t] = value;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -73,41 +162,161 @@ int FixSPHDamage::setmask()
 
 /* ---------------------------------------------------------------------- */
 
+void *FixSPHDamage::extract(const char *name, int &dim)
+{
+  dim = 0;
+  if (strcmp(name, "cut_pairs") == 0) return &cut_pairs;
+  if (strcmp(name, "effective_stress") == 0) return &effective_stress;
+  if (strcmp(name, "strength_overrides") == 0) {
+    dim = 1;
+    return strength_overrides.data();
+  }
+  return nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
 void FixSPHDamage::init()
 {
-  auto pair = dynamic_cast<PairSPHSolid *>(force->pair_match("^sph/solid", 0));
+  pair = dynamic_cast<PairSPHSolid *>(force->pair_match("^sph/solid", 0));
   if (!pair) error->all(FLERR, "Fix sph/damage requires pair_style sph/solid");
   if (modify->get_fix_by_style("^sph/solid").empty())
     error->all(FLERR, "Fix sph/damage requires fix sph/solid, which applies the damage rule");
 
   strengths.assign(atom->ntypes + 1, 0.0);
   for (int t = 1; t <= atom->ntypes; t++)
-    strengths[t] = overrides[t] > 0.0 ? overrides[t] : pair->tensile_strength(t);
+    strengths[t] = strength_overrides[t] > 0.0 ? strength_overrides[t] : pair->tensile_strength(t);
 
-  // every type present in the group needs a strength
+  bands.assign(atom->ntypes + 1, CrackBand());
+  band_width = band_factor * pair->particle_spacing();
+  if (model == Model::SOFTENING)
+    for (int t = 1; t <= atom->ntypes; t++) {
+      const double energy = energy_overrides[t] > 0.0 ? energy_overrides[t] : pair->fracture_energy(t);
+      if (strengths[t] > 0.0 && energy > 0.0)
+        bands[t] = CrackBand(law, pair->material(t).youngs_modulus, strengths[t], energy, band_width);
+    }
+  check_types_present();
+}
+
+/* ----------------------------------------------------------------------
+   every type present in the group needs a strength, and for the crack band
+   a fracture energy large enough for its band not to snap back
+------------------------------------------------------------------------- */
+
+void FixSPHDamage::check_types_present()
+{
   std::vector<int> present(atom->ntypes + 1, 0), all_present(atom->ntypes + 1, 0);
   for (int i = 0; i < atom->nlocal; i++)
     if (atom->mask[i] & groupbit) present[atom->type[i]] = 1;
   MPI_Allreduce(present.data(), all_present.data(), atom->ntypes + 1, MPI_INT, MPI_MAX, world);
-  for (int t = 1; t <= atom->ntypes; t++)
-    if (all_present[t] && !(strengths[t] > 0.0))
+
+  for (int t = 1; t <= atom->ntypes; t++) {
+    if (!all_present[t]) continue;
+    if (!(strengths[t] > 0.0))
       error->all(FLERR, "Fix sph/damage {}: no tensile strength for atom type {}: give it in "
                  "pair_coeff (sigma_t) or with 'strength {} <value>'", id, t, t);
+    if (model != Model::SOFTENING) continue;
+    const double energy = energy_overrides[t] > 0.0 ? energy_overrides[t] : pair->fracture_energy(t);
+    if (!(energy > 0.0))
+      error->all(FLERR, "Fix sph/damage {}: no fracture energy for atom type {}: give it in "
+                 "pair_coeff (G_f after sigma_t), with 'energy {} <value>', or use 'model "
+                 "brittle' for the paper's rule", id, t, t);
+    if (bands[t].snaps_back()) {
+      const double lch = CrackBand::characteristic_length(pair->material(t).youngs_modulus,
+                                                          strengths[t], energy);
+      error->all(FLERR, "Fix sph/damage {}: the crack band of atom type {} would snap back: its "
+                 "width l_c = {:.4g} (band {} x dp) must be below 2 l_ch = 2 E G_f / sigma_t^2 = "
+                 "{:.4g}; refine the particles or raise G_f", id, t, band_width, band_factor,
+                 2.0 * lch);
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   after the stress update of a step: the damage of the local atoms
+   [from, to) of the group (and under the paper's rule their stress)
+------------------------------------------------------------------------- */
+
+void FixSPHDamage::update(int from, int to, int integrated)
+{
+  if (model == Model::BRITTLE) fail_atoms(from, to, integrated);
+  else if (domain->dimension == 2) soften_atoms<2>(from, to, integrated);
+  else soften_atoms<3>(from, to, integrated);
 }
 
 /* ---------------------------------------------------------------------- */
 
-void FixSPHDamage::count_damaged(double &damaged, double &total)
+template <int DIM> void FixSPHDamage::soften_atoms(int from, int to, int integrated)
 {
-  double local[2] = {0.0, 0.0}, all[2];
-  for (int i = 0; i < atom->nlocal; i++)
-    if (atom->mask[i] & groupbit) {
-      local[1] += 1.0;
-      if (atom->damage[i] >= 1.0) local[0] += 1.0;
+  double **stress = atom->smd_stress;
+  double *damage = atom->damage;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+  for (int i = from; i < to; i++)
+    if ((mask[i] & groupbit) && (mask[i] & integrated))
+      damage[i] = soften<DIM>(bands[type[i]], stress[i], damage[i]);
+}
+
+/* ----------------------------------------------------------------------
+   the paper's rule on the stress itself; in 2d on the in-plane principal
+   stresses (sph_damage.h)
+------------------------------------------------------------------------- */
+
+void FixSPHDamage::fail_atoms(int from, int to, int integrated)
+{
+  double **stress = atom->smd_stress;
+  double *damage = atom->damage;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+  const bool planar = domain->dimension == 2;
+  for (int i = from; i < to; i++) {
+    if (!(mask[i] & groupbit) || !(mask[i] & integrated) || damage[i] >= 1.0) continue;
+    const double strength = strengths[type[i]];
+    double before[6];
+    for (int c = 0; c < 6; c++) before[c] = stress[i][c];
+    if (planar ? apply_tensile_failure_2d(stress[i], strength)
+               : apply_tensile_failure(stress[i], strength)) {
+      damage[i] = 1.0;
+      // eq. (5) with d = 1: a completely damaged particle carries no stress at all
+      if (!keep_residual)
+        for (int c = 0; c < 6; c++) stress[i][c] = 0.0;
+      // the elastic energy the failure took away
+      const ElasticMaterial &m = pair->material(type[i]);
+      const double lost = atom->rmass[i] / atom->rho[i] *
+          (strain_energy_density(before, m.bulk_modulus(), m.shear_modulus()) -
+           strain_energy_density(stress[i], m.bulk_modulus(), m.shear_modulus()));
+#if defined(_OPENMP)
+#pragma omp atomic
+#endif
+      released += lost;
     }
-  MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_SUM, world);
-  damaged = all[0];
-  total = all[1];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   damaged (d > 0) and cracked particles of the group, and the energy the
+   crack band has dissipated
+------------------------------------------------------------------------- */
+
+void FixSPHDamage::count(double *totals)
+{
+  double local[NVALUES + 1] = {0.0, 0.0, 0.0, 0.0, 0.0}, all[NVALUES + 1];
+  const double *damage = atom->damage;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    local[NVALUES] += 1.0;
+    if (damage[i] > 0.0) local[DAMAGED] += 1.0;
+    if (damage[i] >= CRACKED_DAMAGE) local[CRACKED] += 1.0;
+    if (model == Model::SOFTENING && damage[i] > 0.0) {
+      const CrackBand &band = bands[atom->type[i]];
+      local[DISSIPATED] +=
+          atom->rmass[i] / atom->rho[i] * band.dissipated(band.history(damage[i]));
+    }
+  }
+  if (model == Model::BRITTLE) local[DISSIPATED] = released;
+  MPI_Allreduce(local, all, NVALUES + 1, MPI_DOUBLE, MPI_SUM, world);
+  for (int k = 0; k < NVALUES; k++) totals[k] = all[k];
+  totals[DAMAGED_FRACTION] = all[NVALUES] > 0.0 ? all[DAMAGED] / all[NVALUES] : 0.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -116,19 +325,42 @@ void FixSPHDamage::count_damaged(double &damaged, double &total)
 
 double FixSPHDamage::compute_scalar()
 {
-  double damaged, total;
-  count_damaged(damaged, total);
-  return total > 0.0 ? damaged / total : 0.0;
+  double totals[NVALUES];
+  count(totals);
+  return totals[DAMAGED_FRACTION];
 }
 
 /* ----------------------------------------------------------------------
-   0: number of damaged particles, 1: their fraction of the group
+   1: damaged particles, 2: their fraction, 3: cracked particles (d >= 0.99),
+   4: energy dissipated: by the crack band, or under the paper's rule the
+   elastic energy its failures took away
 ------------------------------------------------------------------------- */
 
 double FixSPHDamage::compute_vector(int n)
 {
-  double damaged, total;
-  count_damaged(damaged, total);
-  if (n == 0) return damaged;
-  return total > 0.0 ? damaged / total : 0.0;
+  double totals[NVALUES];
+  count(totals);
+  return totals[n];
+}
+
+
+/* ----------------------------------------------------------------------
+   the energy taken away so far: rank 0 keeps the sum of all ranks
+------------------------------------------------------------------------- */
+
+void FixSPHDamage::write_restart(FILE *fp)
+{
+  double total = 0.0;
+  MPI_Allreduce(&released, &total, 1, MPI_DOUBLE, MPI_SUM, world);
+  if (comm->me != 0) return;
+  const int size = sizeof(double);
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(&total, sizeof(double), 1, fp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHDamage::restart(char *buf)
+{
+  released = comm->me == 0 ? *reinterpret_cast<const double *>(buf) : 0.0;
 }

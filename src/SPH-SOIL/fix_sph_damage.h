@@ -13,6 +13,7 @@ FixStyle(sph/damage,FixSPHDamage);
 #define LMP_FIX_SPH_DAMAGE_H
 
 #include "fix.h"
+#include "sph_damage.h"
 
 #include <vector>
 
@@ -21,22 +22,44 @@ namespace LAMMPS_NS {
 class FixSPHDamage : public Fix {
  public:
   FixSPHDamage(class LAMMPS *, int, char **);
+  ~FixSPHDamage() override;
 
   int setmask() override;
   void init() override;
   double compute_scalar() override;
   double compute_vector(int) override;
+  void *extract(const char *, int &) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
 
-  double strength(int type) const { return strengths[type]; }
-  // what a failed particle keeps: the principal stresses below sigma_t (frozen), or nothing
-  bool keeps_residual_stress() const { return keep_residual; }
+  // Fix sph/solid advances the stress of the atoms of the group (under the crack band model
+  // their effective stress; under the paper's rule the stress itself, with its rate scaled
+  // by 1 - d, eq. 10) and then calls update() for the local atoms it integrates (mask
+  // bits integrated), once a step.
+  bool scales_rate_by_damage() const { return model == Model::BRITTLE; }
+  void update(int from, int to, int integrated);
 
  private:
-  std::vector<double> strengths;         // per type, from pair_coeff unless overridden
-  std::vector<double> overrides;         // 0 where the pair's value is used
-  bool keep_residual;
+  enum class Model { BRITTLE, SOFTENING };
 
-  void count_damaged(double &damaged, double &total);
+  Model model;
+  SPHSoil::SofteningLaw law;
+  double band_factor;                     // l_c = band_factor * dp
+  int cut_pairs;                          // cracks cut pair interactions
+  int effective_stress;                   // the atoms' stress is effective (crack band)
+  bool keep_residual;                     // paper's rule: what a failed particle keeps
+  std::vector<double> strength_overrides, energy_overrides;    // 0 where pair_coeff's is used
+  std::vector<double> strengths;          // sigma_t per type
+  std::vector<SPHSoil::CrackBand> bands;  // per type
+  double band_width;
+  double released;                        // energy the paper's rule took away, this rank
+  class PairSPHSolid *pair;
+
+  void parse_per_type(const char *, const char *, const char *, std::vector<double> &);
+  void check_types_present();
+  template <int DIM> void soften_atoms(int, int, int);
+  void fail_atoms(int, int, int);
+  void count(double *);
 };
 
 }    // namespace LAMMPS_NS

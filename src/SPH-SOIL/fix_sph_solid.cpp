@@ -22,11 +22,14 @@
 #include "force.h"
 #include "modify.h"
 #include "pair_sph_solid.h"
-#include "sph_damage.h"
 #include "update.h"
 
 #include <cmath>
 #include <cstring>
+
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -87,6 +90,19 @@ void FixSPHSolid::init()
   damages.clear();
   for (auto &fix : modify->get_fix_by_style("^sph/damage"))
     damages.push_back(dynamic_cast<FixSPHDamage *>(fix));
+  // one damage rule per particle
+  int overlap = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    int rules = 0;
+    for (auto &dmg : damages)
+      if (atom->mask[i] & dmg->groupbit) rules++;
+    if (rules > 1) overlap = 1;
+  }
+  int any_overlap = 0;
+  MPI_Allreduce(&overlap, &any_overlap, 1, MPI_INT, MPI_MAX, world);
+  if (any_overlap)
+    error->all(FLERR, "Fix sph/solid {}: the groups of two sph/damage fixes share atoms; give "
+               "each atom one damage rule", id);
 
   dtv = update->dt;
   dtf = 0.5 * update->dt * force->ftm2v;
@@ -179,12 +195,11 @@ void FixSPHSolid::advance_state()
   double **stress = atom->smd_stress;
   double *rho = atom->rho;
   double *drho = atom->drho;
-  double *damage = atom->damage;
+  const double *damage = atom->damage;
   const int *type = atom->type;
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   const bool continuity = pair->continuity();
-  const bool planar = domain->dimension == 2;
 
   for (std::size_t s = 0; s < shrinks.size(); s++) shrink_increments[s] = shrinks[s]->advance();
   const int nshrinks = shrinks.size();
@@ -204,7 +219,11 @@ void FixSPHSolid::advance_state()
     const ElasticMaterial &m = pair->material(type[i]);
     const double *g = pair->velocity_gradient(i);
     const double L[3][3] = {{g[0], g[1], g[2]}, {g[3], g[4], g[5]}, {g[6], g[7], g[8]}};
-    const double intact = 1.0 - damage[i];
+    // the paper's rule scales the rate by 1 - d (eq. 10); the crack band advances the
+    // effective stress at the intact stiffness
+    double intact = 1.0;
+    for (auto &dmg : damages)
+      if ((mask[i] & dmg->groupbit) && dmg->scales_rate_by_damage()) intact = 1.0 - damage[i];
     jaumann_hooke_update(L, dtv, m.bulk_modulus(), m.shear_modulus(), intact, stress[i]);
     if (!(rho[i] > 0.0)) bad_density = MAX(bad_density, i);
     if (!std::isfinite(stress[i][0] + stress[i][1] + stress[i][2] + stress[i][3] + stress[i][4] +
@@ -214,21 +233,22 @@ void FixSPHSolid::advance_state()
     for (int s = 0; s < nshrinks; s++)
       if (mask[i] & shrinks[s]->groupbit)
         add_shrinkage(shrinks[s]->modulus(type[i]), increments[s], intact, stress[i]);
-
-    for (auto &dmg : damages) {
-      if (!(mask[i] & dmg->groupbit) || damage[i] >= 1.0) continue;
-      const double strength = dmg->strength(type[i]);
-      if (planar ? apply_tensile_failure_2d(stress[i], strength)
-                 : apply_tensile_failure(stress[i], strength)) {
-        damage[i] = 1.0;
-        // eq. (5) with d = 1: a completely damaged particle carries no stress at all
-        if (!dmg->keeps_residual_stress())
-          for (int c = 0; c < 6; c++) stress[i][c] = 0.0;
-      }
-    }
   }
   if (bad_density >= 0) report_blow_up(bad_density, "has a non-positive or non-finite density");
   if (bad_stress >= 0) report_blow_up(bad_stress, "has a non-finite stress");
+
+  for (auto &dmg : damages) {
+#if defined(_OPENMP)
+#pragma omp parallel num_threads(comm->nthreads)
+    {
+      const int nthreads = omp_get_num_threads(), tid = omp_get_thread_num();
+      const int chunk = (nlocal + nthreads - 1) / nthreads;
+      dmg->update(MIN(nlocal, tid * chunk), MIN(nlocal, (tid + 1) * chunk), groupbit);
+    }
+#else
+    dmg->update(0, nlocal, groupbit);
+#endif
+  }
 }
 
 /* ---------------------------------------------------------------------- */

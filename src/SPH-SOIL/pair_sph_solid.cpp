@@ -14,6 +14,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix.h"
 #include "fix_sph_wall.h"
 #include "force.h"
 #include "memory.h"
@@ -22,6 +23,8 @@
 #include "neighbor.h"
 #include "potential_file_reader.h"
 #include "sph_correction.h"
+#include "sph_crack.h"
+#include "sph_momentum.h"
 #include "sph_stabilisation.h"
 #include "sph_wall.h"
 #include "update.h"
@@ -34,12 +37,14 @@ using namespace SPHSoil;
 
 namespace {
 // One scratch row per atom serves both passes.  First pass: velocity gradient, then the
-// moment matrix M (its inverse after the pass).  Force pass: (sigma / rho^2) M^-1, a
-// general 3x3, then Gray's R.  The gradient is spent by then (fix sph/solid has advanced
-// the stress with it) and M^-1 is read out before P overwrites it.
-constexpr int NSCRATCH = 15;
-constexpr int GRADIENT = 0, NGRADIENT = 9, MOMENT = 9;
-constexpr int PTERM = 0, RTERM = 9;
+// moment matrix M (its inverse after the pass).  Force pass: the force terms of
+// sph_momentum.h, (sigma / rho^2) M^-1, Gray's R and, where cracks cut pairs, the tensile
+// part Q.  The gradient is spent by then (fix sph/solid has advanced the stress with it)
+// and M^-1 is read out before P overwrites it.
+constexpr int GRADIENT = 0, NGRADIENT = 9, MOMENT = 9, NFIRST_PASS = 15;
+constexpr int NSCRATCH = NFIRST_PASS > NTERMS ? NFIRST_PASS : NTERMS;
+// the gradient of the cut field and the largest cut among the neighbours (sph_crack.h)
+constexpr int NCRACK_FIELD = 4, CRACK_LARGEST = 3;
 constexpr int PAIR_BLOCK = 16;    // neighbours computed together in one SIMD loop
 constexpr double VISCOSITY_GUARD = 0.01;    // Monaghan's 0.01 h^2 against coincident pairs
 // below h = dp the support holds only nearest neighbours; far above it the cubic spline
@@ -58,15 +63,17 @@ PairSPHSolid::PairSPHSolid(LAMMPS *lmp) :
     stress_form(MEAN_FREE), stress_offset(0.0), mean_sound_speed(nullptr), cutoff(0.0),
     inv_kernel_at_spacing(0.0), viscosity_h_sq_eps(0.0), nmax(0),
     scratch(nullptr), volume(nullptr),
-    correction_flag(1), moments_current(0), last_gradient_step(-1),
+    correction_flag(1), moments_current(0), last_gradient_step(-1), crack_flag(0),
+    crack_active(0), effective_stress_flag(0), crack_field(nullptr), crack_zone(nullptr),
+    crack_cut(nullptr), comm_stage(COMM_TERMS),
     wall_groupbits(0)
 {
   single_enable = 0;
   restartinfo = 1;
   writedata = 1;
   manybody_flag = 1;    // forces depend on per-atom state, not on pair distances alone
-  comm_forward = NSCRATCH + 1;
-  comm_reverse = NSCRATCH + 1;
+  comm_forward = NTERMS + 3;          // terms, density, damage and cut
+  comm_reverse = NFIRST_PASS + 1;       // first-pass sums and the density rate
 }
 
 /* ---------------------------------------------------------------------- */
@@ -76,6 +83,9 @@ PairSPHSolid::~PairSPHSolid()
   if (copymode) return;
   memory->destroy(scratch);
   memory->destroy(volume);
+  memory->destroy(crack_field);
+  memory->destroy(crack_zone);
+  memory->destroy(crack_cut);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -96,6 +106,7 @@ void PairSPHSolid::allocate()
     for (int j = i; j <= n; j++) setflag[i][j] = 0;
   materials.assign(n + 1, ElasticMaterial());
   strengths.assign(n + 1, 0.0);
+  fracture_energies.assign(n + 1, 0.0);
   material_set.assign(n + 1, 0);
 }
 
@@ -208,7 +219,7 @@ void PairSPHSolid::setup_kernel()
 }
 
 /* ----------------------------------------------------------------------
-   pair_coeff I I E nu rho0 [sigma_t]
+   pair_coeff I I E nu rho0 [sigma_t [G_f]]
    pair_coeff I I file <material file> <material name>
    materials belong to atom types, so I and J must name the same types
 ------------------------------------------------------------------------- */
@@ -228,36 +239,42 @@ void PairSPHSolid::coeff(int narg, char **arg)
                arg[0], arg[1]);
 
   ElasticMaterial m;
-  double strength = 0.0;
+  double strength = 0.0, energy = 0.0;
   if (strcmp(arg[2], "file") == 0) {
     if (narg < 5) utils::missing_cmd_args(FLERR, "pair_coeff sph/solid file", error);
     if (narg > 5)
       error->all(FLERR, "Pair coeff sph/solid: unexpected argument {} after 'file <file> "
                  "<material>'", arg[5]);
-    read_material_file(arg[3], arg[4], m, strength);
+    read_material_file(arg[3], arg[4], m, strength, energy);
   } else {
     if (narg < 5)
       error->all(FLERR,
-                 "Pair coeff sph/solid: expected 'pair_coeff I I E nu rho0 [sigma_t]', got {} "
-                 "arguments", narg);
-    if (narg > 6)
+                 "Pair coeff sph/solid: expected 'pair_coeff I I E nu rho0 [sigma_t [G_f]]', "
+                 "got {} arguments", narg);
+    if (narg > 7)
       error->all(FLERR, "Pair coeff sph/solid: unexpected argument {} after "
-                 "'E nu rho0 sigma_t'", arg[6]);
+                 "'E nu rho0 sigma_t G_f'", arg[7]);
     m.youngs_modulus = utils::numeric(FLERR, arg[2], false, lmp);
     m.poisson_ratio = utils::numeric(FLERR, arg[3], false, lmp);
     m.reference_density = utils::numeric(FLERR, arg[4], false, lmp);
-    if (narg == 6) {
+    if (narg >= 6) {
       strength = utils::numeric(FLERR, arg[5], false, lmp);
       if (!(strength > 0.0))
         error->all(FLERR, "Pair coeff sph/solid: tensile strength {} must be > 0", arg[5]);
     }
+    if (narg == 7) {
+      energy = utils::numeric(FLERR, arg[6], false, lmp);
+      if (!(energy > 0.0))
+        error->all(FLERR, "Pair coeff sph/solid: fracture energy {} must be > 0", arg[6]);
+    }
   }
-  for (int i = ilo; i <= ihi; i++) set_material(i, m, strength);
+  for (int i = ilo; i <= ihi; i++) set_material(i, m, strength, energy);
 }
 
 /* ---------------------------------------------------------------------- */
 
-void PairSPHSolid::set_material(int type, const ElasticMaterial &m, double strength)
+void PairSPHSolid::set_material(int type, const ElasticMaterial &m, double strength,
+                                double energy)
 {
   if (!(m.youngs_modulus > 0.0))
     error->all(FLERR, "Pair coeff sph/solid: Young's modulus {} must be > 0", m.youngs_modulus);
@@ -270,19 +287,20 @@ void PairSPHSolid::set_material(int type, const ElasticMaterial &m, double stren
 
   materials[type] = m;
   strengths[type] = strength;
+  fracture_energies[type] = energy;
   material_set[type] = 1;
   // only the diagonal: pairs of different types follow from the two materials, like mixing
   setflag[type][type] = 1;
 }
 
 /* ----------------------------------------------------------------------
-   material file: one line per material, "name E nu rho0 sigma_t"
+   material file: one line per material, "name E nu rho0 sigma_t [G_f]"
 ------------------------------------------------------------------------- */
 
 void PairSPHSolid::read_material_file(const char *file, const char *name, ElasticMaterial &m,
-                                      double &strength)
+                                      double &strength, double &energy)
 {
-  double values[4] = {0.0, 0.0, 0.0, 0.0};
+  double values[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
   int found = 0;
   if (comm->me == 0) {
     PotentialFileReader reader(lmp, file, "sph/solid material");
@@ -291,7 +309,11 @@ void PairSPHSolid::read_material_file(const char *file, const char *name, Elasti
       try {
         ValueTokenizer words(line);
         if (words.next_string() != name) continue;
-        for (double &value : values) value = words.next_double();
+        for (int k = 0; k < 4; k++) values[k] = words.next_double();
+        if (words.has_next()) values[4] = words.next_double();
+        if (words.has_next())
+          error->one(FLERR, "Pair coeff sph/solid: material {} in file {} has more than the "
+                     "five values E nu rho0 sigma_t G_f", name, file);
         found = 1;
         break;
       } catch (TokenizerException &e) {
@@ -303,14 +325,18 @@ void PairSPHSolid::read_material_file(const char *file, const char *name, Elasti
   MPI_Bcast(&found, 1, MPI_INT, 0, world);
   if (!found)
     error->all(FLERR, "Pair coeff sph/solid: material {} not found in file {}", name, file);
-  MPI_Bcast(values, 4, MPI_DOUBLE, 0, world);
+  MPI_Bcast(values, 5, MPI_DOUBLE, 0, world);
   m.youngs_modulus = values[0];
   m.poisson_ratio = values[1];
   m.reference_density = values[2];
   strength = values[3];
+  energy = values[4];
   if (!(strength > 0.0))
     error->all(FLERR, "Pair coeff sph/solid: tensile strength {} of material {} must be > 0",
                strength, name);
+  if (energy < 0.0 || std::isnan(energy))
+    error->all(FLERR, "Pair coeff sph/solid: fracture energy {} of material {} must be > 0",
+               energy, name);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -338,6 +364,30 @@ void PairSPHSolid::init_style()
                  fix->id);
     wall_groupbits |= wall->groupbit;
   }
+
+  // fix sph/damage asks for cracks that cut pairs (the force terms then carry Q), and under
+  // the crack band model the atoms' stress is their effective stress
+  crack_flag = effective_stress_flag = 0;
+  for (auto &fix : modify->get_fix_by_style("^sph/damage")) {
+    int dim = 0;
+    auto cuts = static_cast<int *>(fix->extract("cut_pairs", dim));
+    if (cuts && *cuts) crack_flag = 1;
+    auto effective = static_cast<int *>(fix->extract("effective_stress", dim));
+    if (effective && *effective) effective_stress_flag = 1;
+  }
+  // the strength that scales a crack's cut: fix sph/damage's if it overrides pair_coeff's
+  cut_strength.assign(atom->ntypes + 1, 0.0);
+  for (int t = 1; t <= atom->ntypes; t++)
+    cut_strength[t] = strengths[t] > 0.0 ? strengths[t] : 1.0e-3 * materials[t].youngs_modulus;
+  for (auto &fix : modify->get_fix_by_style("^sph/damage")) {
+    int dim = 0;
+    auto overrides = static_cast<double *>(fix->extract("strength_overrides", dim));
+    if (overrides)
+      for (int t = 1; t <= atom->ntypes; t++)
+        if (overrides[t] > 0.0) cut_strength[t] = overrides[t];
+  }
+  if (crack_flag && !crack_field) nmax = 0;    // regrow with the crack arrays
+  crack_active = 0;
 
   check_atoms();
   last_gradient_step = -1;
@@ -415,8 +465,16 @@ void PairSPHSolid::grow_atom_arrays()
     nmax = atom->nmax;
     memory->destroy(scratch);
     memory->destroy(volume);
+    memory->destroy(crack_field);
+    memory->destroy(crack_zone);
+    memory->destroy(crack_cut);
     memory->create(scratch, nmax, NSCRATCH, "pair:scratch");
     memory->create(volume, nmax, "pair:volume");
+    if (crack_flag) {
+      memory->create(crack_field, nmax, NCRACK_FIELD, "pair:crack_field");
+      memory->create(crack_zone, nmax, "pair:crack_zone");
+      memory->create(crack_cut, nmax, "pair:crack_cut");
+    }
   }
 }
 
@@ -466,16 +524,131 @@ void PairSPHSolid::compute_velocity_gradient()
 
   for (int i = 0; i < nall; i++) volume[i] = rmass[i] / rho[i];
   for (int i = 0; i < nclear; i++) {
-    for (int k = 0; k < NSCRATCH; k++) scratch[i][k] = 0.0;
+    for (int k = 0; k < NFIRST_PASS; k++) scratch[i][k] = 0.0;
     atom->drho[i] = 0.0;
+  }
+  // the cracks of the damage the step starts from (ghosts hold it since the last force pass)
+  crack_active = crack_flag && any_damage();
+  if (crack_active) {
+    update_crack_cuts(0, nlocal);
+    comm_stage = COMM_CUTS;
+    comm->forward_comm(this);
+    scan_cracks();
   }
 
   gradient_loops();
 
-  if (newton_pair) comm->reverse_comm(this);
+  if (newton_pair) {
+    comm_stage = COMM_FIRST_PASS;
+    comm->reverse_comm(this);
+  }
   if (correction_flag) correction_loops();
   last_gradient_step = update->ntimestep;
   moments_current = 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairSPHSolid::any_damage() const
+{
+  const double *damage = atom->damage;
+  int local = 0, global = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (damage[i] > 0.0) {
+      local = 1;
+      break;
+    }
+  MPI_Allreduce(&local, &global, 1, MPI_INT, MPI_MAX, world);
+  return global;
+}
+
+/* ----------------------------------------------------------------------
+   the cut of local atoms [from, to): how much of their pairs a crack through
+   them takes (sph_crack.h)
+------------------------------------------------------------------------- */
+
+void PairSPHSolid::update_crack_cuts(int from, int to)
+{
+  double **stress = atom->smd_stress;
+  const double *damage = atom->damage;
+  const int *type = atom->type;
+  const bool planar = domain->dimension == 2;
+  for (int i = from; i < to; i++) {
+    if (!(damage[i] > 0.0) || !effective_stress_flag) {
+      crack_cut[i] = damage[i];    // the paper's rule: a failed particle is a crack
+      continue;
+    }
+    double largest = 0.0, smallest;
+    if (planar) principal_in_plane(stress[i], largest, smallest);
+    else largest = largest_principal(stress[i]);
+    crack_cut[i] = crack_band_cut(damage[i], largest, cut_strength[type[i]]);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the damage field seen by each atom (sph_crack.h): its gradient, the
+   largest damage among the neighbours, and the crack zone where pairs can
+   be cracked, for local atoms and ghosts
+------------------------------------------------------------------------- */
+
+void PairSPHSolid::scan_cracks()
+{
+  double **x = atom->x;
+  const double *damage = atom->damage;
+  const double *rmass = atom->rmass;
+  const double *rho = atom->rho;
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int newton_pair = force->newton_pair;
+  const int dim = domain->dimension;
+  const double cutoff_sq = cutoff * cutoff;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  for (int i = 0; i < (newton_pair ? nall : nlocal); i++)
+    for (int k = 0; k < NCRACK_FIELD; k++) crack_field[i][k] = 0.0;
+
+  const double *cut = crack_cut;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = ilist[ii];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (cut[i] == 0.0 && cut[j] == 0.0) continue;
+      const double rise = cut[j] - cut[i];
+      double del[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], dim == 3 ? x[j][2] - x[i][2] : 0.0};
+      const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
+      if (rsq >= cutoff_sq) continue;
+      // sum_b V_b (c_b - c_a) grad_a W_ab, with grad_a W_ab = -gw (x_b - x_a) for both atoms
+      const double gw = -kernel.gradient_over_r(sqrt(rsq));
+      const double to_i = rmass[j] / rho[j] * rise * gw, to_j = rmass[i] / rho[i] * rise * gw;
+      double *field_i = crack_field[i];
+      for (int k = 0; k < 3; k++) field_i[k] += to_i * del[k];
+      field_i[CRACK_LARGEST] = MAX(field_i[CRACK_LARGEST], cut[j]);
+      if (newton_pair || j < nlocal) {
+        double *field_j = crack_field[j];
+        for (int k = 0; k < 3; k++) field_j[k] += to_j * del[k];
+        field_j[CRACK_LARGEST] = MAX(field_j[CRACK_LARGEST], cut[i]);
+      }
+    }
+  }
+
+  comm_stage = COMM_CRACKS;
+  if (newton_pair) comm->reverse_comm(this);
+  comm->forward_comm(this);
+  for (int i = 0; i < nall; i++) crack_zone[i] = MAX(crack_field[i][CRACK_LARGEST], cut[i]);
+}
+
+/* ----------------------------------------------------------------------
+   the cut of the crack that pair (i, j) crosses (del = x_j - x_i)
+------------------------------------------------------------------------- */
+
+double PairSPHSolid::pair_crossing(int i, int j, const double *del) const
+{
+  return crossing_cut(crack_field[i], crack_field[i][CRACK_LARGEST], crack_field[j],
+                      crack_field[j][CRACK_LARGEST], del);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -562,6 +735,9 @@ void PairSPHSolid::gradient_pass(int ifrom, int ito, double **rows, double *drho
   constexpr int mcol[6] = {0, 1, DIM == 2 ? 1 : 2, 1, 2, 2};
   constexpr int mslot[6] = {0, 1, DIM == 2 ? 3 : 2, 3, 4, 5};
 
+  const double *cut = crack_cut;
+  const double *zone = crack_active ? crack_zone : nullptr;
+
   for (int ii = ifrom; ii < ito; ii++) {
     const int i = ilist[ii];
     const double *xi = x[i];
@@ -569,6 +745,7 @@ void PairSPHSolid::gradient_pass(int ifrom, int ito, double **rows, double *drho
     const double volume_i = vol[i], mass_i = rmass[i];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
+    const bool cracked_i = zone && zone[i] > 0.0;
     double Li[DIM][DIM] = {}, Mi[NMOMENT] = {}, drho_i = 0.0;
 
     for (int jj = 0; jj < jnum; jj++) {
@@ -592,17 +769,30 @@ void PairSPHSolid::gradient_pass(int ifrom, int ito, double **rows, double *drho
         dv[k] = v[j][k] - vi[k];
         dvdotg += dv[k] * g[k];
       }
+      // near a crack each atom weighs the other by w (sph_crack.h): an intact particle stops
+      // seeing the opening of a crack next to it, a cracked one keeps seeing both faces
+      double volume_j = vol[j], volume_ij = volume_i, mass_j = rmass[j], mass_ij = mass_i;
+      if (cracked_i && zone[j] > 0.0) {
+        double to_j[3] = {0.0, 0.0, 0.0};
+        for (int k = 0; k < DIM; k++) to_j[k] = -del[k];
+        const double crossing = pair_crossing(i, j, to_j);
+        const double weight_i = 1.0 - MAX(cut[j], crossing);
+        const double weight_j = 1.0 - MAX(cut[i], crossing);
+        volume_j *= weight_i;
+        mass_j *= weight_i;
+        volume_ij *= weight_j;
+        mass_ij *= weight_j;
+      }
       // (v_j - v_i) (x) grad_i W_ij serves both atoms: from j both factors change sign
-      const double volume_j = vol[j];
       double *Lj = rows[j] + GRADIENT;
       for (int r = 0; r < DIM; r++)
         for (int c = 0; c < DIM; c++) {
           const double outer = dv[r] * g[c];
           Li[r][c] += volume_j * outer;
-          if (NEWTON || j < nlocal) Lj[3 * r + c] += volume_i * outer;
+          if (NEWTON || j < nlocal) Lj[3 * r + c] += volume_ij * outer;
         }
-      drho_i -= rmass[j] * dvdotg;
-      if (NEWTON || j < nlocal) drho[j] -= mass_i * dvdotg;
+      drho_i -= mass_j * dvdotg;
+      if (NEWTON || j < nlocal) drho[j] -= mass_ij * dvdotg;
 
       if (CORRECT) {
         // (x_j - x_i) (x) grad_i W_ij = -gw del (x) del, symmetric and the same from j
@@ -610,7 +800,7 @@ void PairSPHSolid::gradient_pass(int ifrom, int ito, double **rows, double *drho
         for (int k = 0; k < NMOMENT; k++) {
           const double dd = -gw * del[mrow[k]] * del[mcol[k]];
           Mi[k] += volume_j * dd;
-          if (NEWTON || j < nlocal) Mj[mslot[k]] += volume_i * dd;
+          if (NEWTON || j < nlocal) Mj[mslot[k]] += volume_ij * dd;
         }
       }
     }
@@ -668,9 +858,13 @@ void PairSPHSolid::prepare_force_terms()
   // run 0) the first pass has not run yet: it only fills scratch arrays and rates
   if (correction_flag && !moments_current) compute_velocity_gradient();
   moments_current = 0;
+  // the cracks of the state just advanced, which the force pass sees
+  crack_active = crack_flag && any_damage();
 
   force_term_loops();
+  comm_stage = COMM_TERMS;
   comm->forward_comm(this);
+  if (crack_active) scan_cracks();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -686,27 +880,22 @@ void PairSPHSolid::compute_force_terms(int from, int to)
 {
   double **stress = atom->smd_stress;
   const double *rho = atom->rho;
+  const double *damage = atom->damage;
+  const double epsilon = artificial_stress_flag ? stress_epsilon : 0.0;
+  const bool split = effective_stress_flag;
+  const bool planar = domain->dimension == 2;
 
   for (int i = from; i < to; i++) {
-    const double inv_rho_sq = 1.0 / (rho[i] * rho[i]);
-    const double *s = stress[i];
     double *terms = scratch[i];
-    const double scaled[9] = {s[XX] * inv_rho_sq, s[XY] * inv_rho_sq, s[XZ] * inv_rho_sq,
-                              s[XY] * inv_rho_sq, s[YY] * inv_rho_sq, s[YZ] * inv_rho_sq,
-                              s[XZ] * inv_rho_sq, s[YZ] * inv_rho_sq, s[ZZ] * inv_rho_sq};
-    if (correction_flag) {
-      // M^-1 sits where P goes: copy it out first
-      double inverse[6];
+    // M^-1 sits where P goes: copy it out first
+    double inverse[6];
+    if (correction_flag)
       for (int k = 0; k < 6; k++) inverse[k] = terms[MOMENT + k];
-      multiply_symmetric_right(scaled, inverse, terms + PTERM);
-    } else {
-      for (int k = 0; k < 9; k++) terms[PTERM + k] = scaled[k];
-    }
-    if (artificial_stress_flag)
-      artificial_stress(s, inv_rho_sq, stress_epsilon, terms + RTERM);
-    else
-      for (int c = 0; c < 6; c++) terms[RTERM + c] = 0.0;
+    const double *moment = correction_flag ? inverse : nullptr;
+    if (planar) force_terms<2>(stress[i], damage[i], split, rho[i], moment, epsilon, terms);
+    else force_terms<3>(stress[i], damage[i], split, rho[i], moment, epsilon, terms);
   }
+  if (crack_active) update_crack_cuts(from, to);
 }
 
 /* ----------------------------------------------------------------------
@@ -789,11 +978,16 @@ void PairSPHSolid::tally_strain_energy()
   const double *rmass = atom->rmass;
   const int *type = atom->type;
   const int *mask = atom->mask;
+  const double *damage = atom->damage;
+  const bool planar = domain->dimension == 2;
   for (int i = 0; i < atom->nlocal; i++) {
     if (mask[i] & wall_groupbits) continue;
     const ElasticMaterial &m = materials[type[i]];
+    double carried[6];
+    if (planar) degrade_tension<2>(stress[i], effective_stress_flag ? damage[i] : 0.0, carried);
+    else degrade_tension<3>(stress[i], effective_stress_flag ? damage[i] : 0.0, carried);
     const double e =
-        rmass[i] / rho[i] * strain_energy_density(stress[i], m.bulk_modulus(), m.shear_modulus());
+        rmass[i] / rho[i] * strain_energy_density(carried, m.bulk_modulus(), m.shear_modulus());
     if (eflag_global) eng_vdwl += e;
     if (eflag_atom) eatom[i] += e;
   }
@@ -820,6 +1014,8 @@ void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_contex
   const double inv_w_spacing = inv_kernel_at_spacing, offset = stress_offset;
   const int exponent = stress_exponent, walls_present = wall_groupbits;
   const double *tf = scratch[0];
+  constexpr int stride = NSCRATCH;
+  const double *zone = crack_active ? crack_zone : nullptr;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
@@ -828,9 +1024,11 @@ void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_contex
     const int i = ilist[ii];
     const double xi[3] = {xf[3 * i], xf[3 * i + 1], xf[3 * i + 2]};
     const double vi[3] = {vf[3 * i], vf[3 * i + 1], vf[3 * i + 2]};
-    const double *terms_i = tf + NSCRATCH * i;
+    const double *terms_i = tf + stride * i;
     const double mass_i = rmass[i], rho_i = rho[i];
     const int mask_i = mask[i];
+    // pairs of two atoms in the crack zone may be cracked: they take the scalar path
+    const bool cracked_i = zone && zone[i] > 0.0;
     const double *speed_i = mean_sound_speed[type[i]];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
@@ -857,42 +1055,26 @@ void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_contex
         }
         const bool inside = rsq < cutoff_sq;
         const bool wall = (mask_i | mask[j]) & walls_present;
-        special |= (inside && wall);
-        const bool use = inside && !wall;
+        const bool cracked = cracked_i && zone[j] > 0.0;
+        special |= (inside && (wall || cracked));
+        const bool use = inside && !wall && !cracked;
 
         const double r = sqrt(rsq);
         double w = 0.0, gw;
         if (STABILISED) w_kernel.evaluate(r, w, gw);
         else gw = w_kernel.gradient_over_r_fast(r);
 
-        const double *terms_j = tf + NSCRATCH * j;
-        double t[3][3];
-        for (int a = 0; a < DIM; a++)
-          for (int b = 0; b < DIM; b++) t[a][b] = terms_i[3 * a + b] + terms_j[3 * a + b];
+        const double *terms_j = tf + stride * j;
+        double pi_ab = 0.0, fn = 0.0;
         if (VISCOUS) {
           double vdotx = 0.0;
           for (int c = 0; c < DIM; c++) vdotx += (vi[c] - vf[3 * j + c]) * del[c];
-          const double pi_ab = artificial_viscosity(vdotx, rsq, h, h_sq_eps, speed_i[type[j]],
-                                                    rho_i + rho[j], visc_alpha, visc_beta);
-          for (int c = 0; c < DIM; c++) t[c][c] -= pi_ab;
+          pi_ab = artificial_viscosity(vdotx, rsq, h, h_sq_eps, speed_i[type[j]], rho_i + rho[j],
+                                       visc_alpha, visc_beta);
         }
-        if (STABILISED) {
-          const double fn = artificial_stress_factor(w * inv_w_spacing, exponent) - offset;
-          const double *Ri = terms_i + RTERM, *Rj = terms_j + RTERM;
-          const double rs[6] = {Ri[0] + Rj[0], Ri[1] + Rj[1], Ri[2] + Rj[2],
-                                Ri[3] + Rj[3], Ri[4] + Rj[4], Ri[5] + Rj[5]};
-          t[0][0] += fn * rs[XX];
-          t[1][1] += fn * rs[YY];
-          t[0][1] += fn * rs[XY];
-          t[1][0] += fn * rs[XY];
-          if (DIM == 3) {
-            t[2][2] += fn * rs[ZZ];
-            t[0][2] += fn * rs[XZ];
-            t[2][0] += fn * rs[XZ];
-            t[1][2] += fn * rs[YZ];
-            t[2][1] += fn * rs[YZ];
-          }
-        }
+        if (STABILISED) fn = artificial_stress_factor(w * inv_w_spacing, exponent) - offset;
+        double t[3][3];
+        momentum_pair_tensor<DIM, STABILISED, 0>(terms_i, terms_j, pi_ab, fn, 1.0, 1.0, 1.0, t);
         // force on i: m_i m_j T grad_i W_ij with grad_i W_ij = gw del
         const double scale = use ? mass_i * rmass[j] * gw : 0.0;
         for (int a = 0; a < DIM; a++) {
@@ -918,8 +1100,11 @@ void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_contex
           const double delx = xi[0] - xf[3 * j], dely = xi[1] - xf[3 * j + 1];
           const double delz = DIM == 3 ? xi[2] - xf[3 * j + 2] : 0.0;
           const double rsq = delx * delx + dely * dely + delz * delz;
-          if (rsq < cutoff_sq && ((mask_i | mask[j]) & walls_present))
+          if (!(rsq < cutoff_sq)) continue;
+          if ((mask_i | mask[j]) & walls_present)
             wall_force_pair(i, j, rsq, delx, dely, delz, f, tally_context);
+          else if (cracked_i && zone[j] > 0.0)
+            cracked_force_pair(i, j, rsq, delx, dely, delz, f, tally_context);
         }
     }
     for (int a = 0; a < DIM; a++) f[i][a] += fi[a];
@@ -951,25 +1136,19 @@ void PairSPHSolid::wall_force_pair(int i, int j, double rsq, double delx, double
   const double r = sqrt(rsq);
   double w, gw;
   kernel.evaluate(r, w, gw);
-  const double *terms = scratch[a];
-  double t[3][3];
-  for (int p = 0; p < 3; p++)
-    for (int q = 0; q < 3; q++) t[p][q] = 2.0 * terms[3 * p + q];
+  double pi_ab = 0.0, fn = 0.0;
   if (viscosity_flag) {
     const double vdotx = vab[0] * del[0] + vab[1] * del[1] + vab[2] * del[2];
-    const double pi_ab = artificial_viscosity(
-        vdotx, rsq, smoothing_length(), viscosity_h_sq_eps,
-        mean_sound_speed[atom->type[a]][atom->type[b]], atom->rho[a] + atom->rho[b],
-        alpha, beta);
-    for (int k = 0; k < 3; k++) t[k][k] -= pi_ab;
+    pi_ab = artificial_viscosity(vdotx, rsq, smoothing_length(), viscosity_h_sq_eps,
+                                 mean_sound_speed[atom->type[a]][atom->type[b]],
+                                 atom->rho[a] + atom->rho[b], alpha, beta);
   }
-  if (artificial_stress_flag) {
-    constexpr int rslot[3][3] = {{XX, XY, XZ}, {XY, YY, YZ}, {XZ, YZ, ZZ}};
-    const double fn =
-        artificial_stress_factor(w * inv_kernel_at_spacing, stress_exponent) - stress_offset;
-    for (int p = 0; p < 3; p++)
-      for (int q = 0; q < 3; q++) t[p][q] += 2.0 * fn * terms[RTERM + rslot[p][q]];
-  }
+  if (artificial_stress_flag)
+    fn = artificial_stress_factor(w * inv_kernel_at_spacing, stress_exponent) - stress_offset;
+  // the virtual particle mirrors a: its stress, and the damage that stress carries
+  const double *terms = scratch[a];
+  double t[3][3];
+  momentum_pair_tensor<3, 1, 0>(terms, terms, pi_ab, fn, 1.0, 1.0, 1.0, t);
 
   const double scale = atom->rmass[a] * atom->rmass[b] * gw;
   double fa[3];
@@ -979,16 +1158,77 @@ void PairSPHSolid::wall_force_pair(int i, int j, double rsq, double delx, double
     tally_one(tally_context, a, fa[0], fa[1], fa[2], del[0], del[1], del[2]);
 }
 
+/* ----------------------------------------------------------------------
+   force-pass contribution of a pair in the crack zone: its damage D_ij
+   (sph_crack.h) takes away the tensile part of its stresses and its
+   artificial stress
+------------------------------------------------------------------------- */
+
+void PairSPHSolid::cracked_force_pair(int i, int j, double rsq, double delx, double dely,
+                                      double delz, double **f, void *tally_context)
+{
+  const double *damage = atom->damage;
+  const double *rho = atom->rho;
+  const int *type = atom->type;
+  double **v = atom->v;
+  const double del[3] = {delx, dely, delz};    // x_i - x_j
+  const double to_j[3] = {-delx, -dely, -delz};
+  const double crossing = pair_crossing(i, j, to_j);
+  const double share_i = 1.0 - MAX(crack_cut[j], crossing);
+  const double share_j = 1.0 - MAX(crack_cut[i], crossing);
+  const double stabilised = 1.0 - max3(crack_cut[i], crack_cut[j], crossing);
+
+  const double r = sqrt(rsq);
+  double w, gw;
+  kernel.evaluate(r, w, gw);
+  double pi_ab = 0.0, fn = 0.0;
+  if (viscosity_flag) {
+    const double vdotx =
+        (v[i][0] - v[j][0]) * delx + (v[i][1] - v[j][1]) * dely + (v[i][2] - v[j][2]) * delz;
+    pi_ab = artificial_viscosity(vdotx, rsq, smoothing_length(), viscosity_h_sq_eps,
+                                 mean_sound_speed[type[i]][type[j]], rho[i] + rho[j], alpha, beta);
+  }
+  if (artificial_stress_flag)
+    fn = artificial_stress_factor(w * inv_kernel_at_spacing, stress_exponent) - stress_offset;
+  double t[3][3];
+  momentum_pair_tensor<3, 1, 1>(scratch[i], scratch[j], pi_ab, fn, share_i, share_j, stabilised, t);
+
+  const double scale = atom->rmass[i] * atom->rmass[j] * gw;
+  double fi[3];
+  for (int p = 0; p < 3; p++) fi[p] = scale * (t[p][0] * del[0] + t[p][1] * del[1] + t[p][2] * del[2]);
+  const int nlocal = atom->nlocal;
+  const int newton = force->newton_pair;
+  for (int p = 0; p < 3; p++) f[i][p] += fi[p];
+  if (newton || j < nlocal)
+    for (int p = 0; p < 3; p++) f[j][p] -= fi[p];
+  if (vflag_either && !vflag_fdotr)
+    tally_pair(tally_context, i, j, nlocal, newton, fi[0], fi[1], fi[2], delx, dely, delz);
+}
+
 /* ---------------------------------------------------------------------- */
 
 int PairSPHSolid::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
                                     int * /*pbc*/)
 {
   int m = 0;
+  if (comm_stage == COMM_CRACKS) {
+    for (int k = 0; k < n; k++)
+      for (int c = 0; c < NCRACK_FIELD; c++) buf[m++] = crack_field[list[k]][c];
+    return m;
+  }
+  if (comm_stage == COMM_CUTS) {
+    for (int k = 0; k < n; k++) buf[m++] = crack_cut[list[k]];
+    return m;
+  }
+  // the force terms with the density and damage they were computed from
   for (int k = 0; k < n; k++) {
     const int j = list[k];
-    for (int c = 0; c < NSCRATCH; c++) buf[m++] = scratch[j][c];
+    for (int c = 0; c < NTERMS; c++) buf[m++] = scratch[j][c];
     buf[m++] = atom->rho[j];
+    if (crack_flag) {
+      buf[m++] = atom->damage[j];
+      buf[m++] = crack_active ? crack_cut[j] : 0.0;
+    }
   }
   return m;
 }
@@ -998,9 +1238,22 @@ int PairSPHSolid::pack_forward_comm(int n, int *list, double *buf, int /*pbc_fla
 void PairSPHSolid::unpack_forward_comm(int n, int first, double *buf)
 {
   int m = 0;
+  if (comm_stage == COMM_CRACKS) {
+    for (int i = first; i < first + n; i++)
+      for (int c = 0; c < NCRACK_FIELD; c++) crack_field[i][c] = buf[m++];
+    return;
+  }
+  if (comm_stage == COMM_CUTS) {
+    for (int i = first; i < first + n; i++) crack_cut[i] = buf[m++];
+    return;
+  }
   for (int i = first; i < first + n; i++) {
-    for (int c = 0; c < NSCRATCH; c++) scratch[i][c] = buf[m++];
+    for (int c = 0; c < NTERMS; c++) scratch[i][c] = buf[m++];
     atom->rho[i] = buf[m++];
+    if (crack_flag) {
+      atom->damage[i] = buf[m++];
+      crack_cut[i] = buf[m++];
+    }
   }
 }
 
@@ -1009,8 +1262,13 @@ void PairSPHSolid::unpack_forward_comm(int n, int first, double *buf)
 int PairSPHSolid::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
+  if (comm_stage == COMM_CRACKS) {
+    for (int i = first; i < first + n; i++)
+      for (int c = 0; c < NCRACK_FIELD; c++) buf[m++] = crack_field[i][c];
+    return m;
+  }
+  const int n_values = correction_flag ? NFIRST_PASS : NGRADIENT;
   for (int i = first; i < first + n; i++) {
-    const int n_values = correction_flag ? NSCRATCH : NGRADIENT;
     for (int k = 0; k < n_values; k++) buf[m++] = scratch[i][k];
     buf[m++] = atom->drho[i];
   }
@@ -1022,9 +1280,19 @@ int PairSPHSolid::pack_reverse_comm(int n, int first, double *buf)
 void PairSPHSolid::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
+  if (comm_stage == COMM_CRACKS) {
+    // gradients add up, the largest neighbouring damage is the largest of the two
+    for (int k = 0; k < n; k++) {
+      double *field = crack_field[list[k]];
+      for (int c = 0; c < 3; c++) field[c] += buf[m++];
+      const double largest = buf[m++];    // not inside MAX, which evaluates twice
+      if (largest > field[CRACK_LARGEST]) field[CRACK_LARGEST] = largest;
+    }
+    return;
+  }
+  const int n_values = correction_flag ? NFIRST_PASS : NGRADIENT;
   for (int k = 0; k < n; k++) {
     const int j = list[k];
-    const int n_values = correction_flag ? NSCRATCH : NGRADIENT;
     for (int c = 0; c < n_values; c++) scratch[j][c] += buf[m++];
     atom->drho[j] += buf[m++];
   }
@@ -1087,9 +1355,10 @@ void PairSPHSolid::write_restart(FILE *fp)
   for (int i = 1; i <= atom->ntypes; i++) {
     fwrite(&material_set[i], sizeof(int), 1, fp);
     if (material_set[i]) {
-      const double values[4] = {materials[i].youngs_modulus, materials[i].poisson_ratio,
-                                materials[i].reference_density, strengths[i]};
-      fwrite(values, sizeof(double), 4, fp);
+      const double values[5] = {materials[i].youngs_modulus, materials[i].poisson_ratio,
+                                materials[i].reference_density, strengths[i],
+                                fracture_energies[i]};
+      fwrite(values, sizeof(double), 5, fp);
     }
   }
 }
@@ -1105,19 +1374,19 @@ void PairSPHSolid::read_restart(FILE *fp)
     if (comm->me == 0) utils::sfread(FLERR, &set, sizeof(int), 1, fp, nullptr, error);
     MPI_Bcast(&set, 1, MPI_INT, 0, world);
     if (!set) continue;
-    double values[4];
-    if (comm->me == 0) utils::sfread(FLERR, values, sizeof(double), 4, fp, nullptr, error);
-    MPI_Bcast(values, 4, MPI_DOUBLE, 0, world);
+    double values[5];
+    if (comm->me == 0) utils::sfread(FLERR, values, sizeof(double), 5, fp, nullptr, error);
+    MPI_Bcast(values, 5, MPI_DOUBLE, 0, world);
     ElasticMaterial m;
     m.youngs_modulus = values[0];
     m.poisson_ratio = values[1];
     m.reference_density = values[2];
-    set_material(i, m, values[3]);
+    set_material(i, m, values[3], values[4]);
   }
 }
 
 /* ----------------------------------------------------------------------
-   "Pair Coeffs" section of a data file: type E nu rho0 [sigma_t]
+   "Pair Coeffs" section of a data file: type E nu rho0 [sigma_t [G_f]]
 ------------------------------------------------------------------------- */
 
 void PairSPHSolid::write_data(FILE *fp)
@@ -1125,12 +1394,12 @@ void PairSPHSolid::write_data(FILE *fp)
   for (int i = 1; i <= atom->ntypes; i++) {
     if (!material_set[i]) continue;
     const ElasticMaterial &m = materials[i];
-    if (strengths[i] > 0.0)
-      utils::print(fp, "{} {:.16g} {:.16g} {:.16g} {:.16g}\n", i, m.youngs_modulus,
-                   m.poisson_ratio, m.reference_density, strengths[i]);
-    else
-      utils::print(fp, "{} {:.16g} {:.16g} {:.16g}\n", i, m.youngs_modulus, m.poisson_ratio,
-                   m.reference_density);
+    utils::print(fp, "{} {:.16g} {:.16g} {:.16g}", i, m.youngs_modulus, m.poisson_ratio,
+                 m.reference_density);
+    if (strengths[i] > 0.0) utils::print(fp, " {:.16g}", strengths[i]);
+    if (strengths[i] > 0.0 && fracture_energies[i] > 0.0)
+      utils::print(fp, " {:.16g}", fracture_energies[i]);
+    utils::print(fp, "\n");
   }
 }
 
@@ -1140,5 +1409,6 @@ double PairSPHSolid::memory_usage()
 {
   double bytes = Pair::memory_usage();
   bytes += (double) nmax * (NSCRATCH + 1) * sizeof(double);
+  if (crack_flag) bytes += (double) nmax * (NCRACK_FIELD + 2) * sizeof(double);
   return bytes;
 }

@@ -51,6 +51,7 @@ class PairSPHSolid : public Pair {
 
   const SPHSoil::ElasticMaterial &material(int type) const { return materials[type]; }
   double tensile_strength(int type) const { return strengths[type]; }    // 0 if not given
+  double fracture_energy(int type) const { return fracture_energies[type]; }    // 0 if not given
   bool continuity() const { return continuity_flag; }
   double smoothing_length() const { return kernel.smoothing_length(); }
   double particle_spacing() const { return spacing; }
@@ -74,6 +75,7 @@ class PairSPHSolid : public Pair {
   // per type: materials[0] unused
   std::vector<SPHSoil::ElasticMaterial> materials;
   std::vector<double> strengths;
+  std::vector<double> fracture_energies;
   std::vector<int> material_set;
   double **mean_sound_speed;       // (c_i + c_j) / 2 for each type pair
 
@@ -89,6 +91,17 @@ class PairSPHSolid : public Pair {
   int moments_current;             // M^-1 holds the current positions
   bigint last_gradient_step;
 
+  // cracks that cut pairs (sph_crack.h), asked for by fix sph/damage
+  int crack_flag;                  // cut pairs by damage
+  int crack_active;                // some particle is damaged: the pair damages are on
+  int effective_stress_flag;       // atoms carry their effective stress less d <.>+
+  double *crack_cut;               // how much of its pairs a crack through the atom takes
+  double **crack_field;            // gradient of the cut (3) and largest neighbouring cut
+  double *crack_zone;              // > 0 where a pair of the atom can be cut
+  std::vector<double> cut_strength;    // per type: sigma_t, which scales the cut
+  enum { COMM_TERMS, COMM_FIRST_PASS, COMM_CRACKS, COMM_CUTS };
+  int comm_stage;
+
   // virtual-particle walls
   std::vector<FixSPHWall *> walls;
   int wall_groupbits;
@@ -96,13 +109,19 @@ class PairSPHSolid : public Pair {
   void allocate();
   void setup_kernel();
   void grow_atom_arrays();
-  void set_material(int, const SPHSoil::ElasticMaterial &, double);
-  void read_material_file(const char *, const char *, SPHSoil::ElasticMaterial &, double &);
+  void set_material(int, const SPHSoil::ElasticMaterial &, double, double);
+  void read_material_file(const char *, const char *, SPHSoil::ElasticMaterial &, double &,
+                          double &);
   void check_atoms();
   int find_wall(int mask) const;
   void wall_relative_velocity(int, int, double *) const;
   void wall_gradient_pair(int, int, double, double, double, double, double **, double *);
   void wall_force_pair(int, int, double, double, double, double, double **, void *);
+  void cracked_force_pair(int, int, double, double, double, double, double **, void *);
+  void scan_cracks();
+  void update_crack_cuts(int, int);
+  int any_damage() const;
+  double pair_crossing(int, int, const double *) const;
   void tally_strain_energy();
   void prepare_force_terms();
   void compute_force_terms(int, int);

@@ -3,9 +3,10 @@
    This software is distributed under the GNU General Public License v2.
 ------------------------------------------------------------------------- */
 
-// Tensile damage of the paper's section 2.2: f_D = sigma_I - sigma_t <= 0 on each principal
-// stress.  A principal stress beyond sigma_t fails: it is set to zero, the stress is
-// rebuilt from the eigenvectors and the particle is marked damaged (d = 1).
+// Tensile damage.  The brittle rule of the paper's section 2.2: f_D = sigma_I - sigma_t <= 0
+// on each principal stress; a principal stress beyond sigma_t fails: it is set to zero, the
+// stress is rebuilt from the eigenvectors and the particle is marked damaged (d = 1).  And a
+// regularised model, a crack band with a fracture energy (below).
 
 #ifndef LMP_SPH_SOIL_DAMAGE_H
 #define LMP_SPH_SOIL_DAMAGE_H
@@ -49,6 +50,150 @@ namespace SPHSoil {
     sigma[YY] = s1 * s * s + s2 * c * c;
     sigma[XY] = (s1 - s2) * c * s;
     return true;
+  }
+
+  // ---------------------------------------------------------------------------------------
+  // Regularised tensile damage: a crack band (Bazant & Oh 1983) on the Rankine criterion.
+  //
+  // Each particle's stress is its effective stress, the stress of the undamaged skeleton,
+  // which the Jaumann-Hooke update and the shrinkage advance; its damage d never decreases
+  // and follows the largest equivalent strain kappa = sigma_1(effective) / E it has reached,
+  // d = d(kappa).  The stress it carries is the effective stress with d taken off its tensile
+  // part (degrade_tension).  In uniaxial tension the law is sigma = (1 - d(kappa)) E eps with
+  //   linear:      sigma falling linearly from sigma_t at kappa_0 = sigma_t / E to 0 at kappa_f
+  //   exponential: sigma = sigma_t exp(-(eps - kappa_0) / eps_s)
+  // and the energy per unit volume to full failure is g_f = G_f / l_c, so that a band of width
+  // l_c dissipates G_f per unit crack area whatever the particle spacing:
+  //   linear:      g_f = sigma_t kappa_f / 2                  ->  kappa_f = 2 g_f / sigma_t
+  //   exponential: g_f = sigma_t kappa_0 / 2 + sigma_t eps_s   ->  eps_s = g_f / sigma_t - kappa_0 / 2
+  // Both need g_f above the elastic energy at the peak, sigma_t^2 / (2E): l_c < 2 l_ch with
+  // l_ch = E G_f / sigma_t^2, or the band would snap back.  Since d(kappa) increases strictly
+  // until d = 1, d is the history variable itself.
+  // ---------------------------------------------------------------------------------------
+
+  enum class SofteningLaw { LINEAR, EXPONENTIAL };
+
+  class CrackBand {
+   public:
+    CrackBand() = default;
+    CrackBand(SofteningLaw law, double youngs_modulus, double strength, double fracture_energy,
+              double band_width) :
+        softening(law),
+        modulus(youngs_modulus), peak(strength), energy_density(fracture_energy / band_width),
+        kappa0(strength / youngs_modulus)
+    {
+      scale = law == SofteningLaw::LINEAR ? 2.0 * energy_density / strength
+                                          : energy_density / strength - 0.5 * kappa0;
+    }
+
+    // l_ch = E G_f / sigma_t^2 (Hillerborg): the band must stay below twice it
+    static double characteristic_length(double youngs_modulus, double strength,
+                                        double fracture_energy)
+    {
+      return youngs_modulus * fracture_energy / (strength * strength);
+    }
+    bool snaps_back() const
+    {
+      return softening == SofteningLaw::LINEAR ? !(scale > kappa0) : !(scale > 0.0);
+    }
+
+    double onset() const { return kappa0; }
+    double youngs_modulus() const { return modulus; }
+    double strength() const { return peak; }
+    double energy_per_volume() const { return energy_density; }    // g_f
+
+    // d(kappa) in [0, 1]
+    double damage(double kappa) const
+    {
+      if (!(kappa > kappa0)) return 0.0;
+      if (softening == SofteningLaw::LINEAR) {
+        if (kappa >= scale) return 1.0;
+        return scale * (kappa - kappa0) / (kappa * (scale - kappa0));
+      }
+      return 1.0 - kappa0 / kappa * std::exp(-(kappa - kappa0) / scale);
+    }
+
+    // the history kappa that gives damage d < 1 (d(kappa) inverted); for d = 1 the strain of
+    // full failure of the linear law
+    double history(double d) const
+    {
+      if (!(d > 0.0)) return kappa0;
+      if (softening == SofteningLaw::LINEAR)
+        return d >= 1.0 ? scale : scale * kappa0 / (scale - d * (scale - kappa0));
+      // exponential: solve kappa0 / kappa exp(-(kappa - kappa0) / eps_s) = 1 - d by Newton's
+      // method on its logarithm, which is convex and decreasing in kappa
+      const double target = std::log(1.0 - d);
+      double kappa = kappa0;
+      for (int iteration = 0; iteration < 60; iteration++) {
+        const double f = std::log(kappa0 / kappa) - (kappa - kappa0) / scale - target;
+        const double slope = -1.0 / kappa - 1.0 / scale;
+        const double next = kappa - f / slope;
+        if (std::fabs(next - kappa) <= 1e-14 * kappa) return next;
+        kappa = next;
+      }
+      return kappa;
+    }
+
+    // the uniaxial stress along a monotonic loading to strain eps
+    double stress(double strain) const { return (1.0 - damage(strain)) * modulus * strain; }
+
+    // energy per unit volume dissipated by a particle whose history is kappa: the work of the
+    // monotonic curve up to kappa less the elastic energy it gives back on unloading to zero
+    double dissipated(double kappa) const
+    {
+      if (!(kappa > kappa0)) return 0.0;
+      double work;
+      if (softening == SofteningLaw::LINEAR) {
+        if (kappa >= scale) return energy_density;
+        work = 0.5 * peak * kappa0 +
+            peak / (scale - kappa0) * (scale * (kappa - kappa0) - 0.5 * (kappa * kappa - kappa0 * kappa0));
+      } else {
+        work = 0.5 * peak * kappa0 + peak * scale * (1.0 - std::exp(-(kappa - kappa0) / scale));
+      }
+      return work - 0.5 * stress(kappa) * kappa;
+    }
+
+   private:
+    SofteningLaw softening = SofteningLaw::LINEAR;
+    double modulus = 1.0, peak = 0.0, energy_density = 0.0, kappa0 = 0.0;
+    double scale = 0.0;    // linear: kappa_f; exponential: eps_s
+  };
+
+  // The tensile part of a stress: in 3D its positive part; in 2D that of the in-plane block
+  // (a section represents cracks across its plane; the out-of-plane stress of plane strain,
+  // which no in-plane crack relieves, stays).  Returns false if there is none.
+  template <int DIM> inline bool tensile_part(const double s[6], double out[6])
+  {
+    return DIM == 2 ? positive_part_in_plane(s, out) : positive_part(s, out);
+  }
+
+  // Tension-only degradation: sigma = sigma_eff - d <sigma_eff>+, the damaged part acting on
+  // the tensile principal part of the effective stress, so that a closed crack carries
+  // compression with the intact stiffness.
+  template <int DIM>
+  inline void degrade_tension(const double effective[6], double damage, double nominal[6])
+  {
+    for (int c = 0; c < 6; c++) nominal[c] = effective[c];
+    double tensile[6];
+    if (damage > 0.0 && tensile_part<DIM>(effective, tensile))
+      for (int c = 0; c < 6; c++) nominal[c] -= damage * tensile[c];
+  }
+
+  // The damage of one particle after its effective stress was advanced: d never decreases
+  // and follows the largest principal effective stress.  The Gershgorin bound skips every
+  // particle whose stress cannot exceed the strength.
+  template <int DIM> inline double soften(const CrackBand &band, const double effective[6], double damage)
+  {
+    double largest, smallest;
+    if (DIM == 2) {
+      principal_in_plane(effective, largest, smallest);
+      if (largest <= band.strength()) return damage;
+    } else {
+      if (max_eigenvalue_bound(effective) <= band.strength()) return damage;
+      largest = largest_principal(effective);
+    }
+    const double d = band.damage(largest / band.youngs_modulus());
+    return d > damage ? d : damage;
   }
 
 }    // namespace SPHSoil

@@ -35,13 +35,19 @@ namespace SPHSoil {
   // R_a = V diag(Rbar_i) V^T with Rbar_i = -eps s_i / rho_a^2 for tensile principal stresses
   // s_i > 0 and 0 otherwise: -eps / rho_a^2 times the positive part of sigma.  Returns false
   // (and zeroes R) when sigma has no tension.
+  inline void artificial_stress_of_tensile(const double tensile[6], double inv_rho_sq,
+                                          double epsilon, double R[6])
+  {
+    const double scale = -epsilon * inv_rho_sq;
+    for (int c = 0; c < 6; c++) R[c] = scale * tensile[c];
+  }
+
   inline bool artificial_stress(const double sigma[6], double inv_rho_sq, double epsilon,
                                 double R[6])
   {
-    if (!positive_part(sigma, R)) return false;
-    const double scale = -epsilon * inv_rho_sq;
-    for (int c = 0; c < 6; c++) R[c] *= scale;
-    return true;
+    const bool tensile = positive_part(sigma, R);
+    artificial_stress_of_tensile(R, inv_rho_sq, epsilon, R);
+    return tensile;
   }
 
   // f_ab^n = (W(r_ab) / W(dp))^n for an integer exponent n >= 1, by repeated squaring

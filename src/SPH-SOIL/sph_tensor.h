@@ -167,6 +167,54 @@ namespace SPHSoil {
     return true;
   }
 
+  // Largest principal value of s in closed form (Smith 1961): accurate to a few ulps of
+  // the tensor's size, which is what a threshold on it needs.
+  inline double largest_principal(const double s[6])
+  {
+    const double mean = trace(s) / 3.0;
+    const double b[6] = {s[XX] - mean, s[YY] - mean, s[ZZ] - mean, s[XY], s[XZ], s[YZ]};
+    const double p2 = (b[XX] * b[XX] + b[YY] * b[YY] + b[ZZ] * b[ZZ] +
+                       2.0 * (b[XY] * b[XY] + b[XZ] * b[XZ] + b[YZ] * b[YZ])) / 6.0;
+    if (!(p2 > 0.0)) return mean;
+    const double p = std::sqrt(p2);
+    const double det = b[XX] * (b[YY] * b[ZZ] - b[YZ] * b[YZ]) -
+        b[XY] * (b[XY] * b[ZZ] - b[YZ] * b[XZ]) + b[XZ] * (b[XY] * b[YZ] - b[YY] * b[XZ]);
+    double q = 0.5 * det / (p2 * p);
+    q = q > 1.0 ? 1.0 : (q < -1.0 ? -1.0 : q);
+    return mean + 2.0 * p * std::cos(std::acos(q) / 3.0);
+  }
+
+  // The in-plane (xy) principal values of s, largest first: a 2D section's stresses
+  inline void principal_in_plane(const double s[6], double &largest, double &smallest)
+  {
+    const double mean = 0.5 * (s[XX] + s[YY]);
+    const double radius = std::hypot(0.5 * (s[XX] - s[YY]), s[XY]);
+    largest = mean + radius;
+    smallest = mean - radius;
+  }
+
+  // Positive part of the in-plane block of s (xx, yy, xy); the other components of out are
+  // zero.  Returns false when the block has no positive principal value.
+  inline bool positive_part_in_plane(const double s[6], double out[6])
+  {
+    for (int c = 0; c < 6; c++) out[c] = 0.0;
+    double s1, s2;
+    principal_in_plane(s, s1, s2);
+    if (s1 <= 0.0) return false;
+    if (s2 >= 0.0) {
+      out[XX] = s[XX];
+      out[YY] = s[YY];
+      out[XY] = s[XY];
+      return true;
+    }
+    // only s1 > 0: s1 n n^T with n its unit eigenvector, n n^T = (s - s2 I) / (s1 - s2)
+    const double scale = s1 / (s1 - s2);
+    out[XX] = scale * (s[XX] - s2);
+    out[YY] = scale * (s[YY] - s2);
+    out[XY] = scale * s[XY];
+    return true;
+  }
+
   // Positive part of s: sum of lambda_i v_i v_i^T over the positive eigenvalues.  Fast: no
   // decomposition when Gershgorin bounds settle the signs, closed-form eigenvalues (Smith
   // 1961) and a single eigenvector otherwise, with Jacobi only for degenerate cases.  The

@@ -104,6 +104,21 @@ CASES = {
                                           r"Numeric index 3 is out of bounds"),
     "damage residual unknown": (dict(extra="fix dmg all sph/damage strength 1 4000 residual half"),
                                 r"residual half must be 'keep' or 'release'"),
+    "damage without fracture energy": (dict(extra="fix dmg all sph/damage strength 1 4000"),
+                                       r"Fix sph/damage dmg: no fracture energy for atom type 1"),
+    "damage band that snaps back": (dict(extra="fix dmg all sph/damage strength 1 4000 energy 1 1e-6"),
+                                    r"crack band of atom type 1 would snap back: its width l_c = "
+                                    r"0\.0017 \(band 1\.7 x dp\) must be below 2 l_ch"),
+    "damage residual with the crack band": (dict(extra="fix dmg all sph/damage strength 1 4000 "
+                                                       "energy 1 0.5 residual keep"),
+                                            r"'residual' belongs to model brittle"),
+    "damage two models": (dict(extra="group a id 1:10\ngroup b id 11:20\n"
+                                     "fix d1 a sph/damage model brittle strength 1 4000\n"
+                                     "fix d2 b sph/damage strength 1 4000 energy 1 0.5"),
+                          r"Fix sph/damage d2: fix sph/damage d1 runs the other model"),
+    "damage groups that overlap": (dict(extra="fix d1 all sph/damage model brittle strength 1 4000\n"
+                                              "fix d2 all sph/damage model brittle strength 1 4000"),
+                                   r"the groups of two sph/damage fixes share atoms"),
     "damage wrong atom style": (dict(atom_style="atomic", set_lines="mass 1 1e-6",
                                      extra="fix dmg all sph/damage strength 1 4000"),
                                 r"(Fix sph/damage requires atom_style sph/solid|Pair style sph/solid requires atom_style sph/solid)"),

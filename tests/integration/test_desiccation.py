@@ -51,21 +51,24 @@ def test_first_damage_of_the_bonded_layer(lmp_run, rule):
 
 
 def test_bar_breaks_in_one_band_at_the_strength(lmp_run):
-    lmp_run(BAR)
-    thermo = thermo_runs(lmp_run.workdir / "log.lammps")[-1]
-    stress = thermo["c_stress"]
+    """The paper's brittle rule on the bar: the peak at the weak layer's strength, then one
+    broken band and no load left."""
+    lmp_run(BAR, variables={"model": "brittle", "time": 0.04})
+    thermo = thermo_runs(lmp_run.workdir / "log.lammps")[0]
+    stress = thermo["v_sigma"]
     peak = stress.argmax()
-    print(f"peak stress {stress[peak]:.1f} Pa at strain {thermo['v_strain'][peak]:.3e}")
+    print(f"peak stress {stress[peak]:.1f} Pa at elongation {thermo['v_elong'][peak]:.3e} m")
     assert stress[peak] == pytest.approx(SIGMA_T, rel=0.05)
     assert abs(stress[-1]) < 0.1 * stress[peak]    # unloaded after the break
     d = last_frame(lmp_run.workdir / "bar.dump")
-    broken = d["c_props[3]"][d["c_props[2]"] > 0]
+    broken = d["c_props[2]"][d["c_props[1]"] > 0]
     print(f"{len(broken)} damaged particles between x0 = {broken.min():.4f} and {broken.max():.4f} m")
-    assert len(broken) >= 36    # at least one full cross-section of 6 x 6
+    assert len(broken) >= 16    # at least one full cross-section of 4 x 4
     assert broken.max() - broken.min() <= 2.0e-3    # a single band of at most three layers
 
 
-MOULD_TEST = {"ramp": 0.02, "settle": 0.005, "strain": 0.02, "images": "no"}
+# the paper's trend with the paper's rule: its brittle damage
+MOULD_TEST = {"ramp": 0.02, "settle": 0.005, "strain": 0.02, "images": "no", "model": "brittle"}
 
 
 def mould_2d(lmp_run, h, nprocs=1):
@@ -114,7 +117,8 @@ def test_mould_3d_coarse(lmp_run):
 def test_base_holds_the_layer_without_slip(lmp_run):
     """Elastic mould, damage off: next to the no-slip base the layer moves sideways far less
     than its free top (a frictionless base would let both move alike)."""
-    text = MOULD_3D.read_text().replace("fix             damage soil sph/damage\n", "")
+    text = MOULD_3D.read_text().replace("fix             damage soil sph/damage model ${model}\n", "")
+    assert "sph/damage" not in text
     lmp_run.script(text, name="in.mould", variables={"ramp": 0.005, "settle": 0.002,
                                                      "strain": 0.005, "images": "no"})
     d = last_frame(lmp_run.workdir / "soil.dump")

@@ -94,7 +94,7 @@ fix integrate all sph/solid
     # position, and a tiny strength damages some of them
     write += """
 velocity all create 1e-3 2345 dist gaussian
-fix damage all sph/damage strength * 5e-7 residual keep
+fix damage all sph/damage model brittle strength * 5e-7 residual keep
 timestep 5e-7
 run 20
 write_data state.data

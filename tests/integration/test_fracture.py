@@ -1,0 +1,160 @@
+"""Fracture that converges: the crack band of fix sph/damage against its fracture energy on
+a bar pulled apart at three resolutions, the paper's brittle rule whose energy scales with
+the particle spacing, and cracks that cut the pair interactions."""
+
+import os
+import sys
+
+import numpy as np
+import pytest
+
+from conftest import EXAMPLES
+from sphsoil.lammps_output import thermo_runs
+
+BAR = EXAMPLES / "bar" / "in.bar"
+E, NU, SIGMA_T = 4.0e6, 0.2, 4.0e3    # the paper's soil
+WEAK = 3900.0                          # the bar's weak layer
+G_F = 0.1                              # the bar's fracture energy (J/m^2)
+SECTION = 4                            # particles across each side of the bar
+RESOLUTIONS = (1e-3, 0.5e-3, 0.25e-3)
+
+
+def pull(lmp_run, dx, **variables):
+    folder = lmp_run.workdir / f"dx{dx:g}-{'-'.join(f'{k}{v}' for k, v in variables.items())}"
+    folder.mkdir()
+    lmp_run(BAR, variables=dict(dx=dx, out=folder, **variables), log=f"{folder}/log.lammps")
+    t = thermo_runs(folder / "log.lammps")[0]
+    area = (SECTION * dx) ** 2
+    kinetic = t["KinEng"] - t["KinEng"][0]
+    # what the grips did less what the bar stores and its motion: the energy dissipated
+    dissipated = t["v_work"] - t["PotEng"] - kinetic
+    return {"t": t, "area": area, "dissipated": dissipated[-1] / area,
+            "model": t["f_damage[4]"][-1] / area,
+            "kinetic": np.max(kinetic[5:] / np.maximum(t["v_work"][5:], 1e-30)),
+            "cracked": t["f_damage[3]"][-1]}
+
+
+def post_peak_elongations(t, fractions=(0.7, 0.5, 0.3)):
+    """Elongation at which the stress has fallen to each fraction of its peak."""
+    sigma, elong = t["v_sigma"], t["v_elong"]
+    peak = sigma.argmax()
+    out = []
+    for q in fractions:
+        after = np.where((np.arange(len(sigma)) > peak) & (sigma < q * sigma[peak]))[0]
+        out.append(elong[after[0]] if len(after) else np.nan)
+    return np.array(out)
+
+
+@pytest.fixture(scope="module")
+def crack_band_bars(tmp_path_factory):
+    from conftest import LammpsRun
+    run = LammpsRun(tmp_path_factory.mktemp("bars"))
+    return {dx: pull(run, dx) for dx in RESOLUTIONS}
+
+
+def test_crack_band_peak_at_the_strength(crack_band_bars):
+    for dx, r in crack_band_bars.items():
+        peak = r["t"]["v_sigma"].max()
+        print(f"dx {dx:g}: peak {peak:.1f} Pa")
+        assert peak == pytest.approx(WEAK, rel=0.05)
+
+
+def test_crack_band_dissipates_the_fracture_energy_at_every_resolution(crack_band_bars):
+    for dx, r in crack_band_bars.items():
+        print(f"dx {dx:g}: dissipated {r['dissipated']:.4f} J/m^2 (crack band's own account "
+              f"{r['model']:.4f}), G_f {G_F}, kinetic/work {r['kinetic']:.2e}, "
+              f"cracked particles {r['cracked']:.0f}")
+        assert r["kinetic"] < 0.01, "the pull is not quasi-static"
+        assert r["dissipated"] == pytest.approx(G_F, rel=0.05)
+        # broken through: the bar no longer carries load
+        assert abs(r["t"]["v_sigma"][-1]) < 0.05 * WEAK
+
+
+def test_crack_band_post_peak_curves_agree_across_resolutions(crack_band_bars):
+    curves = {dx: post_peak_elongations(r["t"]) for dx, r in crack_band_bars.items()}
+    for dx, e in curves.items():
+        print(f"dx {dx:g}: elongation at 70/50/30 % of the peak {1e6 * e} um")
+    reference = curves[RESOLUTIONS[0]]
+    for dx, e in curves.items():
+        assert np.allclose(e, reference, rtol=0.05), dx
+
+
+def test_brittle_rule_energy_scales_with_the_spacing(lmp_run):
+    """The paper's rule takes away the elastic energy of the particles that fail: a band of
+    a few particles, so an energy per crack area proportional to dx (the pathology the crack
+    band removes), and far below a drying soil's fracture energy."""
+    energies = {}
+    for dx in RESOLUTIONS[:2]:
+        r = pull(lmp_run, dx, model="brittle", time=0.04)
+        energies[dx] = r["model"]
+        print(f"brittle dx {dx:g}: energy per crack area {r['model']:.5f} J/m^2, "
+              f"cracked particles {r['cracked']:.0f}")
+    assert energies[RESOLUTIONS[1]] / energies[RESOLUTIONS[0]] == pytest.approx(0.5, rel=0.2)
+    assert energies[RESOLUTIONS[0]] < 0.1 * G_F
+
+
+# --- cracks that cut pairs: a cracked layer in a stressed block, forces from one pass ----
+
+CRACKED_BLOCK = """
+units si
+atom_style sph/solid
+atom_modify map array
+comm_modify vel yes
+dimension {dim}
+boundary s p p
+lattice {lattice} 0.001 origin 0.5 0.5 {oz}
+region box block 0 20 0 6 {zrange}
+create_box 1 box
+create_atoms 1 box
+set group all mass {mass}
+set group all sph/rho 1330
+pair_style sph/solid 0.001
+pair_coeff * * 4e6 0.2 1330 4000 0.1
+neighbor 0.0003 bin
+fix integrate all sph/solid
+fix damage all sph/damage cut {cut}
+"""
+
+
+def traction_across_crack(dim, cut, sigma, cracked=True, nprocs=1):
+    """Force on the half x > 10 mm of a block with a uniform effective stress sigma_xx and
+    (cracked) a fully damaged layer at x = 10.5 mm, per unit area: the traction the layer
+    passes on."""
+    from lammps import lammps
+    lmp = lammps(cmdargs=["-screen", "none", "-log", "none", "-nocite"])
+    lmp.commands_string(CRACKED_BLOCK.format(
+        dim=dim, lattice="sc" if dim == 3 else "sq", oz=0.5 if dim == 3 else 0.0,
+        zrange="0 6" if dim == 3 else "-0.5 0.5", cut=cut,
+        mass=1330 * 1e-9 if dim == 3 else 1330 * 1e-6))
+    n = lmp.extract_global("nlocal")
+    stress = lmp.numpy.extract_atom("smd_stress", nelem=n, dim=6)
+    damage = lmp.numpy.extract_atom("damage", nelem=n)
+    x = lmp.numpy.extract_atom("x", nelem=n, dim=3)
+    stress[:, 0] = sigma
+    if cracked:
+        damage[np.abs(x[:, 0] - 0.0105) < 1e-6] = 1.0
+    lmp.command("run 0")
+    f = lmp.numpy.extract_atom("f", nelem=n, dim=3)
+    force = f[x[:, 0] > 0.010, 0].sum()
+    lmp.close()
+    return force / (36e-6 if dim == 3 else 6e-3)    # the 6 x 6 (or 6) mm cross-section
+
+
+@pytest.mark.parametrize("dim", [3, 2])
+def test_open_crack_carries_no_tension(dim):
+    intact = traction_across_crack(dim, "yes", SIGMA_T, cracked=False)
+    assert intact == pytest.approx(-SIGMA_T, rel=1e-6)
+    cut = traction_across_crack(dim, "yes", SIGMA_T)
+    uncut = traction_across_crack(dim, "no", SIGMA_T)
+    print(f"{dim}D: a cracked layer passes on {cut / intact:.2e} of the intact traction when "
+          f"cracks cut pairs, {uncut / intact:.3f} when they do not")
+    assert abs(cut / intact) < 0.01
+    assert uncut / intact > 0.3    # the pathology: damage per particle alone leaves half
+
+
+@pytest.mark.parametrize("dim", [3, 2])
+def test_closed_crack_carries_compression(dim):
+    intact = traction_across_crack(dim, "yes", -SIGMA_T, cracked=False)
+    cracked = traction_across_crack(dim, "yes", -SIGMA_T)
+    print(f"{dim}D: a closed cracked layer passes on {cracked / intact:.4f} of the compression")
+    assert cracked / intact == pytest.approx(1.0, abs=0.05)

@@ -1,0 +1,264 @@
+// Unit tests of the regularised damage (crack band), its tension-only degradation, the
+// crossing rule by which cracks cut pairs, and the pair tensor of the momentum equation.
+
+#include "sph_crack.h"
+#include "sph_damage.h"
+#include "sph_momentum.h"
+#include "test_helpers.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace LAMMPS_NS::SPHSoil;
+using sph_soil_test::rotated_diagonal;
+using sph_soil_test::rotation;
+
+namespace {
+constexpr double E = 4.0e6, SIGMA_T = 4.0e3;    // the paper's soil
+
+// the work of the uniaxial curve up to strain eps, by the trapezoidal rule on each side of
+// the peak (the kink there)
+double work_to(const CrackBand &band, double eps, int n = 200000)
+{
+  double work = 0.0;
+  const double k0 = band.onset();
+  const double pieces[2][2] = {{0.0, eps < k0 ? eps : k0}, {k0, eps}};
+  for (const auto &piece : pieces) {
+    const double from = piece[0], to = piece[1];
+    if (!(to > from)) continue;
+    double previous = band.stress(from);
+    for (int k = 1; k <= n; k++) {
+      const double e = from + (to - from) * k / n, s = band.stress(e);
+      work += 0.5 * (s + previous) * (to - from) / n;
+      previous = s;
+    }
+  }
+  return work;
+}
+}    // namespace
+
+TEST(CrackBand, PeakAtTheStrengthForBothLaws)
+{
+  for (auto law : {SofteningLaw::LINEAR, SofteningLaw::EXPONENTIAL}) {
+    const CrackBand band(law, E, SIGMA_T, 0.5, 1e-3);
+    const double k0 = SIGMA_T / E;
+    EXPECT_DOUBLE_EQ(band.onset(), k0);
+    EXPECT_EQ(band.damage(0.5 * k0), 0.0);
+    EXPECT_EQ(band.damage(k0), 0.0);
+    EXPECT_NEAR(band.stress(k0), SIGMA_T, 1e-9 * SIGMA_T);
+    // softening right after the peak: no stress above sigma_t anywhere
+    for (double f : {1.001, 1.1, 2.0, 10.0, 100.0}) EXPECT_LT(band.stress(f * k0), SIGMA_T);
+  }
+}
+
+TEST(CrackBand, DissipatesTheFractureEnergyPerBandWidth)
+{
+  // the whole curve encloses g_f = G_f / l_c, for every G_f and band width that does not
+  // snap back; the linear law reaches zero stress at kappa_f = 2 g_f / sigma_t
+  for (auto law : {SofteningLaw::LINEAR, SofteningLaw::EXPONENTIAL})
+    for (double gf : {0.1, 0.5, 5.0})
+      for (double lc : {0.25e-3, 1e-3, 4e-3}) {
+        const CrackBand band(law, E, SIGMA_T, gf, lc);
+        ASSERT_FALSE(band.snaps_back());
+        const double density = gf / lc;
+        const double end = law == SofteningLaw::LINEAR ? 2.0 * density / SIGMA_T
+                                                       : 60.0 * density / SIGMA_T;
+        EXPECT_NEAR(work_to(band, end), density, 1e-5 * density) << gf << " " << lc;
+        EXPECT_NEAR(band.dissipated(end), density, 1e-9 * density);
+        if (law == SofteningLaw::LINEAR) {
+          EXPECT_EQ(band.damage(end), 1.0);
+          EXPECT_EQ(band.stress(1.5 * end), 0.0);
+        }
+      }
+}
+
+TEST(CrackBand, DissipationIsWorkLessTheElasticEnergyGivenBack)
+{
+  for (auto law : {SofteningLaw::LINEAR, SofteningLaw::EXPONENTIAL}) {
+    const CrackBand band(law, E, SIGMA_T, 0.5, 1e-3);
+    for (double f : {1.5, 5.0, 30.0}) {
+      const double kappa = f * band.onset();
+      const double expected = work_to(band, kappa) - 0.5 * band.stress(kappa) * kappa;
+      EXPECT_NEAR(band.dissipated(kappa), expected, 1e-5 * expected);
+    }
+  }
+}
+
+TEST(CrackBand, HistoryInvertsTheDamageLaw)
+{
+  for (auto law : {SofteningLaw::LINEAR, SofteningLaw::EXPONENTIAL}) {
+    const CrackBand band(law, E, SIGMA_T, 0.5, 1e-3);
+    double previous = 0.0;
+    for (double f : {1.0001, 1.01, 1.5, 3.0, 20.0, 100.0}) {
+      const double kappa = f * band.onset(), d = band.damage(kappa);
+      EXPECT_GT(d, previous);    // strictly increasing: d is the history
+      previous = d;
+      if (d < 1.0) {
+        EXPECT_NEAR(band.history(d), kappa, 1e-10 * kappa);
+      }
+    }
+  }
+}
+
+TEST(CrackBand, SnapBackBeyondTwiceTheCharacteristicLength)
+{
+  const double gf = 0.5, lch = CrackBand::characteristic_length(E, SIGMA_T, gf);
+  EXPECT_NEAR(lch, E * gf / (SIGMA_T * SIGMA_T), 1e-15);
+  for (auto law : {SofteningLaw::LINEAR, SofteningLaw::EXPONENTIAL}) {
+    EXPECT_FALSE(CrackBand(law, E, SIGMA_T, gf, 1.99 * lch).snaps_back());
+    EXPECT_TRUE(CrackBand(law, E, SIGMA_T, gf, 2.01 * lch).snaps_back());
+  }
+}
+
+TEST(TensionOnly, CompressionKeepsTheIntactStress)
+{
+  const double axis[3] = {0.3, -1.0, 0.6};
+  double Q[3][3];
+  rotation(axis, 0.9, Q);
+  const double l[3] = {3000.0, -2000.0, -5000.0}, expected_l[3] = {3000.0 * 0.25, -2000.0, -5000.0};
+  double s[6], out[6], expected[6];
+  rotated_diagonal(l, Q, s);
+  rotated_diagonal(expected_l, Q, expected);
+  degrade_tension<3>(s, 0.75, out);
+  for (int c = 0; c < 6; c++) EXPECT_NEAR(out[c], expected[c], 1e-9 * 5000.0);
+  // wholly compressive: untouched by any damage
+  const double comp[3] = {-1.0, -2000.0, -5000.0};
+  rotated_diagonal(comp, Q, s);
+  degrade_tension<3>(s, 1.0, out);
+  for (int c = 0; c < 6; c++) EXPECT_EQ(out[c], s[c]);
+}
+
+TEST(TensionOnly, InPlaneOnlyIn2D)
+{
+  const double theta = 0.4, c = std::cos(theta), sn = std::sin(theta);
+  const double s1 = 5000.0, s2 = -1000.0;
+  const double s[6] = {s1 * c * c + s2 * sn * sn, s1 * sn * sn + s2 * c * c, 7000.0,
+                       (s1 - s2) * c * sn, 0.0, 0.0};
+  double out[6];
+  degrade_tension<2>(s, 1.0, out);
+  EXPECT_NEAR(out[XX], s2 * sn * sn, 1e-9);
+  EXPECT_NEAR(out[YY], s2 * c * c, 1e-9);
+  EXPECT_NEAR(out[XY], -s2 * c * sn, 1e-9);
+  EXPECT_EQ(out[ZZ], 7000.0);    // the out-of-plane stress of plane strain stays
+}
+
+TEST(Soften, DamageFollowsTheLargestPrincipalEffectiveStress)
+{
+  const CrackBand band(SofteningLaw::LINEAR, E, SIGMA_T, 0.5, 1e-3);
+  const double axis[3] = {1.0, 2.0, -1.0};
+  double Q[3][3], s[6];
+  rotation(axis, 0.7, Q);
+  const double below[3] = {3999.0, 3000.0, -1e4};
+  rotated_diagonal(below, Q, s);
+  EXPECT_EQ(soften<3>(band, s, 0.0), 0.0);
+  const double above[3] = {8000.0, 3000.0, -1e4};
+  rotated_diagonal(above, Q, s);
+  const double d = soften<3>(band, s, 0.0);
+  EXPECT_NEAR(d, band.damage(8000.0 / E), 1e-9);
+  // no healing: a lower stress leaves the damage
+  rotated_diagonal(below, Q, s);
+  EXPECT_EQ(soften<3>(band, s, d), d);
+  // 2D: the in-plane principal stress, not sigma_zz
+  const double planar[6] = {6000.0, 0.0, 9e4, 0.0, 0.0, 0.0};
+  EXPECT_NEAR(soften<2>(band, planar, 0.0), band.damage(6000.0 / E), 1e-12);
+}
+
+TEST(LargestPrincipal, AgreesWithJacobi)
+{
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 2000; trial++) {
+    double s[6], lambda[3], V[3][3];
+    for (double &c : s) c = 1e4 * u(gen);
+    eigen_decompose(s, lambda, V);
+    EXPECT_NEAR(largest_principal(s), lambda[0], 1e-8 * 3e4);
+  }
+  const double diagonal[6] = {5.0, 5.0, 5.0, 0.0, 0.0, 0.0};
+  EXPECT_EQ(largest_principal(diagonal), 5.0);
+}
+
+TEST(PositivePartInPlane, AgreesWithThe3DPartOfABlockDiagonalTensor)
+{
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 2000; trial++) {
+    const double s[6] = {1e4 * u(gen), 1e4 * u(gen), -5e4, 1e4 * u(gen), 0.0, 0.0};
+    double planar[6], full[6];
+    positive_part_in_plane(s, planar);
+    positive_part(s, full);    // sigma_zz < 0 adds nothing
+    for (int c = 0; c < 6; c++) EXPECT_NEAR(planar[c], full[c], 1e-8 * 3e4);
+  }
+}
+
+TEST(CrackCut, OpenCracksCutClosedOnesDoNot)
+{
+  EXPECT_EQ(crack_band_cut(0.0, 5e3, SIGMA_T), 0.0);
+  EXPECT_EQ(crack_band_cut(1.0, 2.0 * SIGMA_T, SIGMA_T), 1.0);
+  EXPECT_DOUBLE_EQ(crack_band_cut(0.8, 2.0 * SIGMA_T, SIGMA_T), 0.8);
+  EXPECT_DOUBLE_EQ(crack_band_cut(1.0, 0.5 * SIGMA_T, SIGMA_T), 0.5);    // closing
+  EXPECT_EQ(crack_band_cut(1.0, -100.0, SIGMA_T), 0.0);                  // closed
+}
+
+TEST(CrackCut, CrossingOfACrackedLayerOnALattice)
+{
+  // a cracked layer x = 0 with cut 1: an intact particle at x = -1 sees the cut rise along
+  // +x, one at x = +1 along -x
+  const double left[3] = {2.0, 0.0, 0.0}, right[3] = {-2.0, 0.0, 0.0};
+  const double across[3] = {2.0, 0.0, 0.0}, diagonal[3] = {2.0, 1.0, 1.0};
+  EXPECT_EQ(crossing_cut(left, 1.0, right, 1.0, across), 1.0);
+  EXPECT_EQ(crossing_cut(left, 1.0, right, 0.6, diagonal), 0.6);    // the smaller of the two
+  // parallel to the crack face, or away from it: not cut
+  const double along[3] = {0.0, 1.0, 0.0}, away[3] = {-1.0, 0.0, 0.0};
+  EXPECT_EQ(crossing_cut(left, 1.0, left, 1.0, along), 0.0);
+  EXPECT_EQ(crossing_cut(left, 1.0, left, 1.0, away), 0.0);
+  // a steep pair (63 degrees off the gradient) is not cut
+  const double steep[3] = {1.0, 2.0, 0.0};
+  EXPECT_EQ(crossing_cut(left, 1.0, right, 1.0, steep), 0.0);
+  const double none[3] = {0.0, 0.0, 0.0};
+  EXPECT_EQ(crossing_cut(none, 0.0, right, 1.0, across), 0.0);
+}
+
+TEST(MomentumPairTensor, IntactPairIsTheSymmetricSPHForm)
+{
+  double ta[NTERMS], tb[NTERMS];
+  for (int k = 0; k < NTERMS; k++) {
+    ta[k] = 1.0 + k;
+    tb[k] = 0.5 - 0.1 * k;
+  }
+  double t[3][3], cut[3][3];
+  momentum_pair_tensor<3, 1, 0>(ta, tb, 0.25, 0.4, 1.0, 1.0, 1.0, t);
+  // a cracked pair with full weights is the same pair
+  momentum_pair_tensor<3, 1, 1>(ta, tb, 0.25, 0.4, 1.0, 1.0, 1.0, cut);
+  constexpr int slot[3][3] = {{XX, XY, XZ}, {XY, YY, YZ}, {XZ, YZ, ZZ}};
+  for (int a = 0; a < 3; a++)
+    for (int b = 0; b < 3; b++) {
+      const double expected = ta[PTERM + 3 * a + b] + tb[PTERM + 3 * a + b] - (a == b ? 0.25 : 0.0) +
+          0.4 * (ta[RTERM + slot[a][b]] + tb[RTERM + slot[a][b]]);
+      EXPECT_DOUBLE_EQ(t[a][b], expected);
+      EXPECT_DOUBLE_EQ(cut[a][b], expected);
+    }
+  // an intact particle across an open crack: only the cracked particle's stress
+  momentum_pair_tensor<3, 0, 1>(ta, tb, 0.0, 0.0, 0.0, 1.0, 0.0, cut);
+  for (int a = 0; a < 3; a++)
+    for (int b = 0; b < 3; b++) EXPECT_DOUBLE_EQ(cut[a][b], tb[PTERM + 3 * a + b]);
+}
+
+TEST(ForceTerms, SplitCarriesTheDegradedStress)
+{
+  // a particle with damage 0.6 and a uniaxial effective tension carries 0.4 of it, and its
+  // artificial stress is that of the carried tension; M = I
+  const double eff[6] = {5000.0, -1000.0, 0.0, 0.0, 0.0, 0.0}, rho = 1330.0;
+  double terms[NTERMS];
+  force_terms<3>(eff, 0.6, true, rho, nullptr, 0.3, terms);
+  const double inv = 1.0 / (rho * rho);
+  EXPECT_NEAR(terms[PTERM + 0], 0.4 * 5000.0 * inv, 1e-15);
+  EXPECT_NEAR(terms[PTERM + 4], -1000.0 * inv, 1e-15);
+  EXPECT_NEAR(terms[RTERM + XX], -0.3 * 0.4 * 5000.0 * inv, 1e-15);
+  EXPECT_EQ(terms[RTERM + YY], 0.0);
+  // without the split (the paper's rule) the stress is carried as it is
+  force_terms<3>(eff, 0.6, false, rho, nullptr, 0.3, terms);
+  EXPECT_NEAR(terms[PTERM + 0], 5000.0 * inv, 1e-15);
+  EXPECT_NEAR(terms[RTERM + XX], -0.3 * 5000.0 * inv, 1e-15);
+}
