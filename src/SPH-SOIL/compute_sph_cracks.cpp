@@ -4,13 +4,15 @@
 ------------------------------------------------------------------------- */
 
 // Crack measures of a drying layer, from the reference (initial) positions x0 of its
-// particles and their damage:
-//   the top layer = particles whose reference height lies within half a bin of the top;
-//   bins of the given width along the layer's length; a bin is cracked when at least
-//   `threshold` of its top particles are damaged, and a crack is a run of cracked bins;
-//   spacing = mean length of the pieces between cracks: length / (interior cracks + 1);
-//   tip uplift = mean vertical displacement of the top particles in the two end bins minus
-//   that of the top particles in the middle bin.
+// particles and their damage.  The reference configuration is cut into cells: columns of
+// the bin width along the layer's length (all of its width in 3D) and rows of the same
+// height, each centred on a lattice plane of particles.  A cell is cracked when at least
+// `threshold` of its particles are cracked (d >= 0.99).  Per column:
+//   a crack reaches its top when the top cell is cracked, and its depth is the run of
+//   cracked cells down from the top; it runs through when that reaches the bottom;
+//   the base has let go when the bottom cell is cracked or has lifted by a quarter bin.
+// A crack is a run of columns cracked at the top; its position is the run's middle.
+// See doc/compute_sph_cracks.rst for the outputs.
 
 #include "compute_sph_cracks.h"
 
@@ -19,6 +21,7 @@
 #include "error.h"
 #include "force.h"
 #include "group.h"
+#include "memory.h"
 #include "pair_sph_solid.h"
 #include "update.h"
 
@@ -33,9 +36,24 @@ constexpr double BIG = 1.0e300;
 // a particle is cracked from this damage on (as for fix sph/damage; the exponential law of
 // the crack band never reaches 1)
 constexpr double CRACKED_DAMAGE = 0.99;
-enum { CRACKS = 0, SPACING, DAMAGED_FRACTION, TIP_UPLIFT, NVALUES };
-// per bin: top particles, damaged top particles, summed vertical displacement of the top
-constexpr int PER_BIN = 3;
+// a bottom cell that has lifted by this share of the bin width has let go of the base
+constexpr double LIFTED = 0.25;
+enum {
+  CRACKS = 0,
+  SPACING,
+  CRACKED_FRACTION,
+  TIP_UPLIFT,
+  THROUGH_CRACKS,
+  MEAN_GAP,
+  GAP_SPREAD,
+  DEBONDED_LENGTH,
+  LONGEST_GAP,
+  NVALUES
+};
+// per cell: particles, cracked particles, summed vertical displacement
+enum { PARTICLES = 0, CRACKED_PARTICLES, UPLIFT, PER_CELL };
+// per crack: position along the layer, depth as a share of the thickness, runs through
+enum { POSITION = 0, DEPTH, THROUGH, PER_CRACK };
 }    // namespace
 
 /* ----------------------------------------------------------------------
@@ -44,7 +62,7 @@ constexpr int PER_BIN = 3;
 
 ComputeSPHCracks::ComputeSPHCracks(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), along(0), up(2), bin_width(0.0), threshold(0.5), lo(0.0), hi(0.0),
-    top(0.0), nbins(0)
+    bottom(0.0), top(0.0), ncolumns(0), nrows(0), max_cracks(0), counted_step(-1)
 {
   if (!atom->style_match("sph/solid"))
     error->all(FLERR, "Compute sph/cracks requires atom_style sph/solid");
@@ -81,6 +99,21 @@ ComputeSPHCracks::ComputeSPHCracks(LAMMPS *lmp, int narg, char **arg) :
   size_vector = NVALUES;
   extvector = 0;
   vector = new double[NVALUES];
+  // one row per possible crack (at most one in two columns); size_array_rows is fixed at
+  // init, when the layer is known
+  array_flag = 1;
+  size_array_cols = PER_CRACK;
+  size_array_rows = 1;
+  extarray = 0;
+  array = nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+ComputeSPHCracks::~ComputeSPHCracks()
+{
+  delete[] vector;
+  memory->destroy(array);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -98,28 +131,163 @@ void ComputeSPHCracks::init()
 }
 
 /* ----------------------------------------------------------------------
-   extent of the group in its reference configuration: length and top
+   extent of the group in its reference configuration, and its cells
 ------------------------------------------------------------------------- */
 
 void ComputeSPHCracks::find_extent()
 {
   double **x0 = atom->x0;
   const int *mask = atom->mask;
-  double local[3] = {-BIG, -BIG, -BIG}, global[3];    // -lo, hi, top
+  double local[4] = {-BIG, -BIG, -BIG, -BIG}, global[4];    // -lo, hi, -bottom, top
   for (int i = 0; i < atom->nlocal; i++)
     if (mask[i] & groupbit) {
       local[0] = MAX(local[0], -x0[i][along]);
       local[1] = MAX(local[1], x0[i][along]);
-      local[2] = MAX(local[2], x0[i][up]);
+      local[2] = MAX(local[2], -x0[i][up]);
+      local[3] = MAX(local[3], x0[i][up]);
     }
-  MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_MAX, world);
-  if (global[1] == -BIG) error->all(FLERR, "Compute sph/cracks: group {} is empty", group->names[igroup]);
+  MPI_Allreduce(local, global, 4, MPI_DOUBLE, MPI_MAX, world);
+  if (global[1] == -BIG)
+    error->all(FLERR, "Compute sph/cracks: group {} is empty", group->names[igroup]);
   lo = -global[0];
   hi = global[1];
-  top = global[2];
-  nbins = MAX(1, static_cast<int>(std::floor((hi - lo) / bin_width)) + 1);
-  local_counts.assign(PER_BIN * nbins, 0.0);
-  counts.assign(PER_BIN * nbins, 0.0);
+  bottom = -global[2];
+  top = global[3];
+  ncolumns = column_of(hi) + 1;
+  nrows = row_of(top) + 1;
+  local_cells.assign(PER_CELL * ncolumns * nrows, 0.0);
+  cells.assign(PER_CELL * ncolumns * nrows, 0.0);
+  const int rows = ncolumns / 2 + 1;
+  if (rows != max_cracks) {
+    max_cracks = rows;
+    memory->destroy(array);
+    memory->create(array, max_cracks, PER_CRACK, "sph/cracks:array");
+    size_array_rows = max_cracks;
+  }
+  counted_step = -1;
+}
+
+/* ----------------------------------------------------------------------
+   the cell of a reference coordinate: particles sit on the cell centres
+------------------------------------------------------------------------- */
+
+int ComputeSPHCracks::column_of(double coord) const
+{
+  return MAX(0, static_cast<int>(std::floor((coord - lo) / bin_width + 0.5)));
+}
+
+int ComputeSPHCracks::row_of(double coord) const
+{
+  return MAX(0, static_cast<int>(std::floor((coord - bottom) / bin_width + 0.5)));
+}
+
+/* ----------------------------------------------------------------------
+   the cells, the cracks and every measure, once a step
+------------------------------------------------------------------------- */
+
+void ComputeSPHCracks::count()
+{
+  if (counted_step == update->ntimestep) return;
+  counted_step = update->ntimestep;
+
+  double **x = atom->x;
+  double **x0 = atom->x0;
+  const double *damage = atom->damage;
+  const int *mask = atom->mask;
+  const imageint *image = atom->image;
+  std::fill(local_cells.begin(), local_cells.end(), 0.0);
+
+  double local_cracked[2] = {0.0, 0.0}, all_cracked[2];
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    local_cracked[0] += 1.0;
+    const bool cracked = damage[i] >= CRACKED_DAMAGE;
+    if (cracked) local_cracked[1] += 1.0;
+    const int c = MIN(ncolumns - 1, column_of(x0[i][along]));
+    const int r = MIN(nrows - 1, row_of(x0[i][up]));
+    double unwrapped[3];
+    domain->unmap(x[i], image[i], unwrapped);
+    double *cell = &local_cells[PER_CELL * (c * nrows + r)];
+    cell[PARTICLES] += 1.0;
+    if (cracked) cell[CRACKED_PARTICLES] += 1.0;
+    cell[UPLIFT] += unwrapped[up] - x0[i][up];
+  }
+  MPI_Allreduce(local_cells.data(), cells.data(), PER_CELL * ncolumns * nrows, MPI_DOUBLE,
+                MPI_SUM, world);
+  MPI_Allreduce(local_cracked, all_cracked, 2, MPI_DOUBLE, MPI_SUM, world);
+
+  auto cell = [this](int c, int r) { return &cells[PER_CELL * (c * nrows + r)]; };
+  auto cracked_cell = [this, &cell](int c, int r) {
+    const double *v = cell(c, r);
+    return v[PARTICLES] > 0.0 && v[CRACKED_PARTICLES] >= threshold * v[PARTICLES];
+  };
+  auto uplift = [&cell](int c, int r) {
+    const double *v = cell(c, r);
+    return v[PARTICLES] > 0.0 ? v[UPLIFT] / v[PARTICLES] : 0.0;
+  };
+  // depth of the crack of each column: cracked cells down from the top
+  std::vector<int> depth(ncolumns, 0);
+  int debonded = 0;
+  for (int c = 0; c < ncolumns; c++) {
+    int r = nrows - 1;
+    while (r >= 0 && cracked_cell(c, r)) r--;
+    depth[c] = nrows - 1 - r;
+    if (cracked_cell(c, 0) || uplift(c, 0) > LIFTED * bin_width) debonded++;
+  }
+
+  // cracks: runs of columns cracked at the top; those reaching an end column do not split
+  // the layer
+  for (int k = 0; k < max_cracks; k++)
+    for (int v = 0; v < PER_CRACK; v++) array[k][v] = 0.0;
+  int cracks = 0, interior = 0, through = 0;
+  std::vector<double> positions;
+  for (int c = 0; c < ncolumns;) {
+    if (depth[c] == 0) {
+      c++;
+      continue;
+    }
+    int end = c, deepest = 0;
+    for (; end < ncolumns && depth[end] > 0; end++) deepest = MAX(deepest, depth[end]);
+    const double position = lo + 0.5 * (c + end - 1) * bin_width;
+    if (cracks < max_cracks) {
+      array[cracks][POSITION] = position;
+      array[cracks][DEPTH] = static_cast<double>(deepest) / nrows;
+      array[cracks][THROUGH] = deepest == nrows ? 1.0 : 0.0;
+    }
+    positions.push_back(position);
+    cracks++;
+    if (deepest == nrows) through++;
+    if (c > 0 && end < ncolumns) interior++;
+    c = end;
+  }
+
+  double mean_gap = 0.0, spread = 0.0, longest = 0.0;
+  if (positions.size() > 1) {
+    const int ngaps = positions.size() - 1;
+    for (int k = 0; k < ngaps; k++) {
+      const double gap = positions[k + 1] - positions[k];
+      mean_gap += gap;
+      longest = MAX(longest, gap);
+    }
+    mean_gap /= ngaps;
+    for (int k = 0; k < ngaps; k++) {
+      const double gap = positions[k + 1] - positions[k];
+      spread += (gap - mean_gap) * (gap - mean_gap);
+    }
+    spread = std::sqrt(spread / ngaps);
+  }
+
+  const double length = ncolumns * bin_width;
+  vector[CRACKS] = cracks;
+  vector[SPACING] = length / (interior + 1);
+  vector[CRACKED_FRACTION] = all_cracked[0] > 0.0 ? all_cracked[1] / all_cracked[0] : 0.0;
+  vector[TIP_UPLIFT] = 0.5 * (uplift(0, nrows - 1) + uplift(ncolumns - 1, nrows - 1)) -
+      uplift(ncolumns / 2, nrows - 1);
+  vector[THROUGH_CRACKS] = through;
+  vector[MEAN_GAP] = mean_gap;
+  vector[GAP_SPREAD] = spread;
+  vector[DEBONDED_LENGTH] = debonded * bin_width;
+  vector[LONGEST_GAP] = longest;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -127,54 +295,13 @@ void ComputeSPHCracks::find_extent()
 void ComputeSPHCracks::compute_vector()
 {
   invoked_vector = update->ntimestep;
+  count();
+}
 
-  double **x = atom->x;
-  double **x0 = atom->x0;
-  const double *damage = atom->damage;
-  const int *mask = atom->mask;
-  const imageint *image = atom->image;
-  std::fill(local_counts.begin(), local_counts.end(), 0.0);
+/* ---------------------------------------------------------------------- */
 
-  double local_damaged[2] = {0.0, 0.0}, all_damaged[2];
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    local_damaged[0] += 1.0;
-    if (damage[i] >= CRACKED_DAMAGE) local_damaged[1] += 1.0;
-    if (x0[i][up] < top - 0.5 * bin_width) continue;
-    const int bin = MIN(nbins - 1, static_cast<int>((x0[i][along] - lo) / bin_width));
-    double unwrapped[3];
-    domain->unmap(x[i], image[i], unwrapped);
-    local_counts[PER_BIN * bin] += 1.0;
-    if (damage[i] >= CRACKED_DAMAGE) local_counts[PER_BIN * bin + 1] += 1.0;
-    local_counts[PER_BIN * bin + 2] += unwrapped[up] - x0[i][up];
-  }
-  MPI_Allreduce(local_counts.data(), counts.data(), PER_BIN * nbins, MPI_DOUBLE, MPI_SUM, world);
-  MPI_Allreduce(local_damaged, all_damaged, 2, MPI_DOUBLE, MPI_SUM, world);
-
-  // cracks: runs of cracked bins; those reaching an end bin do not split the layer
-  int cracks = 0, interior = 0;
-  bool in_crack = false;
-  int run_start = 0;
-  for (int b = 0; b <= nbins; b++) {
-    const bool cracked = b < nbins && counts[PER_BIN * b] > 0.0 &&
-        counts[PER_BIN * b + 1] >= threshold * counts[PER_BIN * b];
-    if (cracked && !in_crack) {
-      in_crack = true;
-      run_start = b;
-    } else if (!cracked && in_crack) {
-      in_crack = false;
-      cracks++;
-      if (run_start > 0 && b < nbins) interior++;
-    }
-  }
-
-  auto mean_uplift = [this](int b) {
-    return counts[PER_BIN * b] > 0.0 ? counts[PER_BIN * b + 2] / counts[PER_BIN * b] : 0.0;
-  };
-  const double length = hi - lo + bin_width;
-  vector[CRACKS] = cracks;
-  vector[SPACING] = length / (interior + 1);
-  vector[DAMAGED_FRACTION] = all_damaged[0] > 0.0 ? all_damaged[1] / all_damaged[0] : 0.0;
-  vector[TIP_UPLIFT] =
-      0.5 * (mean_uplift(0) + mean_uplift(nbins - 1)) - mean_uplift(nbins / 2);
+void ComputeSPHCracks::compute_array()
+{
+  invoked_array = update->ntimestep;
+  count();
 }

@@ -21,20 +21,28 @@ namespace LAMMPS_NS {
 class ComputeSPHCracks : public Compute {
  public:
   ComputeSPHCracks(class LAMMPS *, int, char **);
+  ~ComputeSPHCracks() override;
 
   void init() override;
   void compute_vector() override;
+  void compute_array() override;
 
  private:
   int along;              // axis along the layer's length: 0 or 1
   int up;                 // vertical axis: z in 3D, y in 2D
   double bin_width;       // 0: the pair style's particle spacing
-  double threshold;       // damaged share of a bin's top particles that makes it cracked
-  double lo, hi, top;     // reference extent of the group
-  int nbins;
-  std::vector<double> local_counts, counts;
+  double threshold;       // damaged share of a cell's particles that makes it cracked
+  double lo, hi;          // reference extent of the group along the length
+  double bottom, top;     // and in height
+  int ncolumns, nrows;    // cells of the reference configuration: columns x rows
+  int max_cracks;
+  std::vector<double> local_cells, cells;
+  bigint counted_step;
 
   void find_extent();
+  void count();
+  int column_of(double) const;
+  int row_of(double) const;
 };
 
 }    // namespace LAMMPS_NS

@@ -221,6 +221,14 @@ void FixSPHDamage::check_types_present()
       error->all(FLERR, "Fix sph/damage {}: no fracture energy for atom type {}: give it in "
                  "pair_coeff (G_f after sigma_t), with 'energy {} <value>', or use 'model "
                  "brittle' for the paper's rule", id, t, t);
+    // the faces of a crack must not part (leave each other's kernel) before it has taken
+    // G_f: its opening at failure, about 2 G_f / sigma_t, must stay below the spacing
+    const double opening = 2.0 * energy / strengths[t];
+    if (opening > pair->particle_spacing() && comm->me == 0)
+      error->warning(FLERR, "Fix sph/damage {}: a crack of atom type {} opens {:.3g} (2 G_f / "
+                     "sigma_t) before it carries no stress, more than the particle spacing "
+                     "{:.3g}: its faces part early and it takes less than G_f (doc/fracture.md)",
+                     id, t, opening, pair->particle_spacing());
     if (bands[t].snaps_back()) {
       const double lch = CrackBand::characteristic_length(pair->material(t).youngs_modulus,
                                                           strengths[t], energy);

@@ -6,7 +6,10 @@
 // Shrinkage loading of the paper's section 3: a linear contraction eps_s that grows along a
 // linear ramp to its target, applied as an isotropic tensile stress increment.  Fix
 // sph/solid applies the increment after the Jaumann-Hooke update and before the damage
-// check; this fix keeps the ramp and its progress (thermo output, restart files).
+// check; this fix keeps the ramp and its progress (thermo output, restart files).  With
+// 'control kinetic R' the ramp becomes a rate that holds while the group moves: loading goes
+// on only while its kinetic energy stays below R times its strain energy, so the shrinkage
+// grows while the layer is in equilibrium and waits while a crack runs.
 
 #include "fix_sph_shrink.h"
 
@@ -18,6 +21,7 @@
 #include "pair_sph_solid.h"
 #include "update.h"
 
+#include <cmath>
 #include <cstring>
 
 using namespace LAMMPS_NS;
@@ -26,16 +30,22 @@ using namespace SPHSoil;
 
 namespace {
 constexpr double DEFAULT_TARGET_STRAIN = 0.05;    // the paper's 5 % contraction
+constexpr int DEFAULT_CHECK_EVERY = 10;           // steps between the control's checks
+enum { APPLIED = 0, ENERGY_RATIO, HELD_SHARE, FORCED_RESUMES, NVALUES };
+constexpr int NSTATE = 8;                         // restart values
 }
 
 /* ----------------------------------------------------------------------
    fix ID group sph/shrink ramp steps N | ramp time T [strain eps] [rule paper|eigenstrain]
+       [control kinetic R [every N] [hold T]]
 ------------------------------------------------------------------------- */
 
 FixSPHShrink::FixSPHShrink(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), target_strain(DEFAULT_TARGET_STRAIN), ramp_by_time(0),
     ramp_length(0.0), rule(ShrinkageRule::PAPER), started(0), ramp_start(0.0),
-    applied_strain(0.0)
+    applied_strain(0.0), kinetic_ratio(0.0), check_every(DEFAULT_CHECK_EVERY), max_hold(-1.0),
+    holding(0), hold_start(0.0), last_ratio(0.0), steps_held(0.0), steps_loaded(0.0),
+    forced_resumes(0.0), increment_step(-1), step_increment(0.0), pair(nullptr)
 {
   int iarg = 3;
   while (iarg < narg) {
@@ -67,6 +77,32 @@ FixSPHShrink::FixSPHShrink(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "Fix sph/shrink: rule {} must be 'paper' or 'eigenstrain'",
                    arg[iarg + 1]);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "control") == 0) {
+      if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix sph/shrink control", error);
+      if (strcmp(arg[iarg + 1], "kinetic") != 0)
+        error->all(FLERR, "Fix sph/shrink: control {} must be 'kinetic'", arg[iarg + 1]);
+      kinetic_ratio = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (!(kinetic_ratio > 0.0 && kinetic_ratio <= 1.0))
+        error->all(FLERR, "Fix sph/shrink: control kinetic ratio {} must lie in (0, 1]",
+                   arg[iarg + 2]);
+      iarg += 3;
+      while (iarg < narg) {
+        if (strcmp(arg[iarg], "every") == 0) {
+          if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/shrink control every", error);
+          check_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+          if (check_every < 1)
+            error->all(FLERR, "Fix sph/shrink: control every {} must be >= 1", arg[iarg + 1]);
+          iarg += 2;
+        } else if (strcmp(arg[iarg], "hold") == 0) {
+          if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/shrink control hold", error);
+          max_hold = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+          if (!(max_hold > 0.0) || !std::isfinite(max_hold))
+            error->all(FLERR, "Fix sph/shrink: control hold {} must be > 0", arg[iarg + 1]);
+          iarg += 2;
+        } else {
+          break;
+        }
+      }
     } else {
       error->all(FLERR, "Fix sph/shrink: unknown keyword {}", arg[iarg]);
     }
@@ -76,30 +112,47 @@ FixSPHShrink::FixSPHShrink(LAMMPS *lmp, int narg, char **arg) :
 
   restart_global = 1;
   scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = NVALUES;
   global_freq = 1;
   extscalar = 0;
+  extvector = 0;
+  if (kinetic_ratio > 0.0) nevery = check_every;
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixSPHShrink::setmask()
 {
-  return 0;
+  return kinetic_ratio > 0.0 ? END_OF_STEP : 0;
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixSPHShrink::init()
 {
-  auto pair = dynamic_cast<PairSPHSolid *>(force->pair_match("^sph/solid", 0));
+  pair = dynamic_cast<PairSPHSolid *>(force->pair_match("^sph/solid", 0));
   if (!pair) error->all(FLERR, "Fix sph/shrink requires pair_style sph/solid");
   if (modify->get_fix_by_style("^sph/solid").empty())
     error->all(FLERR, "Fix sph/shrink requires fix sph/solid, which applies the shrinkage");
-
   moduli.assign(atom->ntypes + 1, 0.0);
   for (int t = 1; t <= atom->ntypes; t++)
     if (pair->material(t).youngs_modulus > 0.0)
       moduli[t] = shrinkage_modulus(rule, pair->material(t));
+  // the default hold: as long as the ramp
+  if (max_hold < 0.0) max_hold = ramp_by_time ? ramp_length : ramp_length * update->dt;
+
+  // what the target means for a free body: the paper's rule contracts it by (1 - 2 nu) eps_s
+  if (comm->me == 0)
+    for (int t = 1; t <= atom->ntypes; t++) {
+      if (!(moduli[t] > 0.0)) continue;
+      const double free = target_strain * moduli[t] / (3.0 * pair->material(t).bulk_modulus());
+      utils::logmesg(lmp, "Fix sph/shrink {}: rule {}, target eps_s {}: a free body of type {} "
+                     "contracts by {:.4g} ({:.3g} %){}\n", id,
+                     rule == ShrinkageRule::PAPER ? "paper" : "eigenstrain", target_strain, t,
+                     free, 100.0 * free,
+                     rule == ShrinkageRule::PAPER ? " = (1 - 2 nu) eps_s" : "");
+    }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -108,29 +161,90 @@ void FixSPHShrink::setup(int /*vflag*/)
 {
   if (!started) {
     started = 1;
-    ramp_start = ramp_by_time ? update->atime + (update->ntimestep - update->atimestep) * update->dt
-                              : (double) update->ntimestep;
+    ramp_start = ramp_by_time ? now() : (double) update->ntimestep;
   }
+  if (kinetic_ratio > 0.0) last_ratio = energy_ratio();
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixSPHShrink::now() const
+{
+  return update->atime + (update->ntimestep - update->atimestep) * update->dt;
 }
 
 /* ---------------------------------------------------------------------- */
 
 double FixSPHShrink::elapsed() const
 {
-  if (ramp_by_time)
-    return update->atime + (update->ntimestep - update->atimestep) * update->dt - ramp_start;
+  if (ramp_by_time) return now() - ramp_start;
   return (double) update->ntimestep - ramp_start;
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   the step's increment, computed once whoever asks first: without control
+   along the ramp, with control at the ramp's rate while not holding
+------------------------------------------------------------------------- */
 
-double FixSPHShrink::advance()
+double FixSPHShrink::increment()
 {
-  const double progress = MIN(1.0, MAX(0.0, elapsed() / ramp_length));
-  const double target = target_strain * progress;
-  const double increment = target - applied_strain;
+  if (increment_step == update->ntimestep) return step_increment;
+  increment_step = update->ntimestep;
+  double target;
+  if (kinetic_ratio > 0.0) {
+    const double rate = target_strain / ramp_length;    // per step or per time unit
+    const double step = ramp_by_time ? rate * update->dt : rate;
+    target = holding ? applied_strain : MIN(target_strain, applied_strain + step);
+    if (applied_strain < target_strain) {
+      if (holding) steps_held += 1.0;
+      else steps_loaded += 1.0;
+    }
+  } else {
+    const double progress = MIN(1.0, MAX(0.0, elapsed() / ramp_length));
+    target = target_strain * progress;
+  }
+  step_increment = target - applied_strain;
   applied_strain = target;
-  return increment;
+  return step_increment;
+}
+
+/* ----------------------------------------------------------------------
+   kinetic over strain energy of the group
+------------------------------------------------------------------------- */
+
+double FixSPHShrink::energy_ratio()
+{
+  double **v = atom->v;
+  const double *rmass = atom->rmass;
+  const int *mask = atom->mask;
+  double local[2] = {0.0, 0.0}, all[2];
+  for (int i = 0; i < atom->nlocal; i++)
+    if (mask[i] & groupbit) {
+      local[0] += 0.5 * rmass[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+      local[1] += pair->strain_energy(i);
+    }
+  MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  return all[1] > 0.0 ? all[0] / all[1] : (all[0] > 0.0 ? 1.0 / kinetic_ratio : 0.0);
+}
+
+/* ----------------------------------------------------------------------
+   hold while the group moves, for at most max_hold in a row
+------------------------------------------------------------------------- */
+
+void FixSPHShrink::end_of_step()
+{
+  last_ratio = energy_ratio();
+  const bool moving = last_ratio > kinetic_ratio;
+  if (moving && !holding) {
+    holding = 1;
+    hold_start = now();
+  } else if (!moving) {
+    holding = 0;
+  } else if (now() - hold_start > max_hold) {
+    // a layer that never comes to rest (loose pieces moving) must not stop the drying
+    holding = 0;
+    forced_resumes += 1.0;
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -140,15 +254,32 @@ double FixSPHShrink::compute_scalar()
   return applied_strain;
 }
 
+/* ----------------------------------------------------------------------
+   1: shrinkage applied, 2: kinetic over strain energy at the last check,
+   3: share of the loading steps held, 4: holds cut short by the hold limit
+------------------------------------------------------------------------- */
+
+double FixSPHShrink::compute_vector(int n)
+{
+  if (n == APPLIED) return applied_strain;
+  if (n == ENERGY_RATIO) return last_ratio;
+  if (n == HELD_SHARE) {
+    const double steps = steps_held + steps_loaded;
+    return steps > 0.0 ? steps_held / steps : 0.0;
+  }
+  return forced_resumes;
+}
+
 /* ---------------------------------------------------------------------- */
 
 void FixSPHShrink::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  const double state[3] = {(double) started, ramp_start, applied_strain};
+  const double state[NSTATE] = {(double) started, ramp_start, applied_strain, (double) holding,
+                                hold_start, steps_held, steps_loaded, forced_resumes};
   const int size = sizeof(state);
   fwrite(&size, sizeof(int), 1, fp);
-  fwrite(state, sizeof(double), 3, fp);
+  fwrite(state, sizeof(double), NSTATE, fp);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -159,4 +290,9 @@ void FixSPHShrink::restart(char *buf)
   started = static_cast<int>(state[0]);
   ramp_start = state[1];
   applied_strain = state[2];
+  holding = static_cast<int>(state[3]);
+  hold_start = state[4];
+  steps_held = state[5];
+  steps_loaded = state[6];
+  forced_resumes = state[7];
 }

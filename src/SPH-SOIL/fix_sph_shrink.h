@@ -26,12 +26,14 @@ class FixSPHShrink : public Fix {
   int setmask() override;
   void init() override;
   void setup(int) override;
+  void end_of_step() override;
   double compute_scalar() override;
+  double compute_vector(int) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
 
-  // called once per step by fix sph/solid: the shrinkage increment of this step
-  double advance();
+  // the shrinkage increment of the current step, the same for every caller (fix sph/solid)
+  double increment();
   double modulus(int type) const { return moduli[type]; }
 
  private:
@@ -44,7 +46,22 @@ class FixSPHShrink : public Fix {
   double applied_strain;      // shrinkage applied so far
   std::vector<double> moduli;
 
+  // quasi-static control: the shrinkage holds while the group's kinetic energy exceeds
+  // kinetic_ratio times its strain energy, for at most max_hold time units in a row
+  double kinetic_ratio;       // 0: no control, the plain ramp
+  int check_every;
+  double max_hold;
+  int holding;
+  double hold_start;          // time at which the present hold began
+  double last_ratio;          // kinetic over strain energy at the last check
+  double steps_held, steps_loaded, forced_resumes;
+  bigint increment_step;      // step whose increment was last handed out
+  double step_increment;
+  class PairSPHSolid *pair;
+
   double elapsed() const;
+  double now() const;
+  double energy_ratio();
 };
 
 }    // namespace LAMMPS_NS

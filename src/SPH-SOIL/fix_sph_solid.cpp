@@ -201,7 +201,7 @@ void FixSPHSolid::advance_state()
   const int nlocal = atom->nlocal;
   const bool continuity = pair->continuity();
 
-  for (std::size_t s = 0; s < shrinks.size(); s++) shrink_increments[s] = shrinks[s]->advance();
+  for (std::size_t s = 0; s < shrinks.size(); s++) shrink_increments[s] = shrinks[s]->increment();
   const int nshrinks = shrinks.size();
   const double *increments = shrink_increments.data();
 

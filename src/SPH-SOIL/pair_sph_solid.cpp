@@ -973,24 +973,28 @@ void PairSPHSolid::tally_one(void * /*context*/, int i, double fx, double fy, do
 
 void PairSPHSolid::tally_strain_energy()
 {
-  double **stress = atom->smd_stress;
-  const double *rho = atom->rho;
-  const double *rmass = atom->rmass;
-  const int *type = atom->type;
   const int *mask = atom->mask;
-  const double *damage = atom->damage;
-  const bool planar = domain->dimension == 2;
   for (int i = 0; i < atom->nlocal; i++) {
     if (mask[i] & wall_groupbits) continue;
-    const ElasticMaterial &m = materials[type[i]];
-    double carried[6];
-    if (planar) degrade_tension<2>(stress[i], effective_stress_flag ? damage[i] : 0.0, carried);
-    else degrade_tension<3>(stress[i], effective_stress_flag ? damage[i] : 0.0, carried);
-    const double e =
-        rmass[i] / rho[i] * strain_energy_density(carried, m.bulk_modulus(), m.shear_modulus());
+    const double e = strain_energy(i);
     if (eflag_global) eng_vdwl += e;
     if (eflag_atom) eatom[i] += e;
   }
+}
+
+/* ----------------------------------------------------------------------
+   elastic energy of local atom i: that of the stress it carries
+------------------------------------------------------------------------- */
+
+double PairSPHSolid::strain_energy(int i) const
+{
+  const ElasticMaterial &m = materials[atom->type[i]];
+  const double d = effective_stress_flag ? atom->damage[i] : 0.0;
+  double carried[6];
+  if (domain->dimension == 2) degrade_tension<2>(atom->smd_stress[i], d, carried);
+  else degrade_tension<3>(atom->smd_stress[i], d, carried);
+  return atom->rmass[i] / atom->rho[i] *
+      strain_energy_density(carried, m.bulk_modulus(), m.shear_modulus());
 }
 
 /* ---------------------------------------------------------------------- */

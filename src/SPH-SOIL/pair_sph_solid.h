@@ -56,6 +56,7 @@ class PairSPHSolid : public Pair {
   double smoothing_length() const { return kernel.smoothing_length(); }
   double particle_spacing() const { return spacing; }
   double max_sound_speed() const;
+  double strain_energy(int i) const;    // of local atom i, from the stress it carries
 
  protected:
   // settings

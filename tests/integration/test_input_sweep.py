@@ -192,6 +192,16 @@ STYLES = {
                 ("10", Integer("ramp length", lo=0.0)),
                 ("strain", Keyword("strain")), ("0.05", Real("strain", 0.0, 1.0)),
                 ("rule", Keyword("rule")), ("eigenstrain", Word("rule", "paper", "eigenstrain"))]),
+    "fix sph/shrink control": dict(
+        style="sph/shrink", before=PAIR + INTEGRATE, after=RUN,
+        tokens=[("fix", Fixed("command")), ("dry", Fixed("ID")), ("all", Fixed("group")),
+                ("sph/shrink", Fixed("style")), ("ramp", Keyword("ramp")),
+                ("time", Word("ramp", "steps", "time")),
+                ("1e-6", Real("ramp length", lo=0.0)),
+                ("control", Keyword("control")), ("kinetic", Word("control", "kinetic")),
+                ("0.01", Real("control kinetic ratio", 0.0, 1.0, True, False)),
+                ("every", Keyword("every")), ("5", Integer("control every", lo=1, lo_open=False)),
+                ("hold", Keyword("hold")), ("1e-6", Real("control hold", lo=0.0))]),
     "fix sph/shrink time": dict(
         style="sph/shrink", before=PAIR + INTEGRATE, after=RUN,
         tokens=[("fix", Fixed("command")), ("dry", Fixed("ID")), ("all", Fixed("group")),

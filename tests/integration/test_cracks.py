@@ -1,0 +1,83 @@
+"""compute sph/cracks on synthetic damage fields whose cracks are known: counted exactly."""
+
+import numpy as np
+import pytest
+
+LAYER = """
+units si
+atom_style sph/solid
+atom_modify map array
+comm_modify vel yes
+dimension {dim}
+boundary s s {zb}
+lattice {lattice} 0.001 origin 0.5 0.5 {oz}
+region box block 0 40 0 {ny} {zrange}
+create_box 1 box
+create_atoms 1 box
+set group all mass {mass}
+set group all sph/rho 1330
+pair_style sph/solid 0.001
+pair_coeff * * 4e6 0.2 1330 4000 0.1
+fix integrate all sph/solid
+compute cracks all sph/cracks
+thermo_style custom step c_cracks[*]
+"""
+
+ROWS = 8    # particles through the thickness
+
+
+def measure(dim, columns_and_depths, debonded_columns=()):
+    """Cracks of given depths (rows from the top) in given columns of a 40-column layer,
+    and columns whose bottom row is cracked; returns the compute's vector and array."""
+    from lammps import lammps
+    lmp = lammps(cmdargs=["-screen", "none", "-log", "none", "-nocite"])
+    if dim == 2:
+        text = LAYER.format(dim=2, zb="p", lattice="sq", oz=0.0, ny=ROWS, zrange="-0.5 0.5",
+                            mass=1330e-6)
+    else:
+        text = LAYER.format(dim=3, zb="s", lattice="sc", oz=0.5, ny=5, zrange=f"0 {ROWS}",
+                            mass=1330e-9)
+    lmp.commands_string(text)
+    n = lmp.extract_global("nlocal")
+    x = lmp.numpy.extract_atom("x", nelem=n, dim=3)
+    damage = lmp.numpy.extract_atom("damage", nelem=n)
+    up = dim - 1
+    column = np.rint((x[:, 0] - 0.0005) / 0.001).astype(int)
+    row_from_top = ROWS - 1 - np.rint((x[:, up] - 0.0005) / 0.001).astype(int)
+    for c, rows in columns_and_depths:
+        damage[(column == c) & (row_from_top < rows)] = 1.0
+    for c in debonded_columns:
+        damage[(column == c) & (row_from_top == ROWS - 1)] = 1.0
+    lmp.command("run 0")
+    vector = np.array([lmp.extract_compute("cracks", 0, 1)[k] for k in range(9)])
+    array = lmp.numpy.extract_compute("cracks", 0, 2).copy()
+    lmp.close()
+    return vector, array
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_known_cracks_are_counted_exactly(dim):
+    # through at column 10, a top crack 3 rows deep at 25, through over columns 32-33, and
+    # the base let go under columns 0-2
+    cracks = [(10, ROWS), (25, 3), (32, ROWS), (33, ROWS)]
+    vector, array = measure(dim, cracks, debonded_columns=(0, 1, 2))
+    positions = np.array([10.5, 25.5, 33.0]) * 1e-3    # reference x of the run's middle
+    gaps = np.diff(positions)
+    print(f"{dim}D: vector {vector}\narray {array[:4]}")
+    assert vector[0] == 3                                        # cracks
+    assert vector[1] == pytest.approx(0.040 / 4, rel=1e-12)      # length / pieces
+    assert vector[4] == 2                                        # through the thickness
+    assert vector[5] == pytest.approx(gaps.mean(), rel=1e-12)    # mean gap
+    assert vector[6] == pytest.approx(gaps.std(), rel=1e-12)     # spread of the gaps
+    assert vector[7] == pytest.approx(6e-3, rel=1e-12)           # columns 0-2, 10, 32, 33
+    assert vector[8] == pytest.approx(gaps.max(), rel=1e-12)     # longest gap
+    assert np.allclose(array[:3, 0], positions, rtol=1e-12)
+    assert np.allclose(array[:3, 1], [1.0, 3 / ROWS, 1.0])
+    assert np.array_equal(array[:3, 2], [1.0, 0.0, 1.0])
+    assert np.all(array[3:] == 0.0)
+
+
+def test_cracks_at_the_ends_do_not_split_the_layer():
+    vector, _ = measure(2, [(0, ROWS), (39, ROWS), (20, ROWS)])
+    assert vector[0] == 3 and vector[4] == 3
+    assert vector[1] == pytest.approx(0.040 / 2, rel=1e-12)    # one interior crack
