@@ -27,16 +27,20 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 namespace {
-constexpr double DEFAULT_BETA_MAX = 1.5;    // Bui et al. (2008)
+// the cap on the no-slip factor beta = 1 + d_B / d_A.  Bui et al. (2008) cap it at 1.5, which
+// leaves the virtual layers of a first row at dx/2 (beta 2, 4, 6) under-enforced; 6 lets
+// three layers extrapolate linearly (doc/fix_sph_wall.rst)
+constexpr double DEFAULT_BETA_MAX = 6.0;
 }
 
 /* ----------------------------------------------------------------------
    fix ID group sph/wall face coord [velocity vx vy vz] [beta_max value]
+                         [shear_strength tau]
 ------------------------------------------------------------------------- */
 
 FixSPHWall::FixSPHWall(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), axis(2), side(1), plane(0.0), wall_velocity{0.0, 0.0, 0.0},
-    max_beta(DEFAULT_BETA_MAX), dtv(0.0)
+    max_beta(DEFAULT_BETA_MAX), interface_shear(0.0), dtv(0.0)
 {
   if (narg < 5) utils::missing_cmd_args(FLERR, "fix sph/wall", error);
   restart_global = 1;    // a moving wall's plane is state
@@ -65,6 +69,12 @@ FixSPHWall::FixSPHWall(LAMMPS *lmp, int narg, char **arg) :
       max_beta = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(max_beta >= 1.0))
         error->all(FLERR, "Fix sph/wall: beta_max {} must be >= 1", arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "shear_strength") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/wall shear_strength", error);
+      interface_shear = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(interface_shear > 0.0) || !std::isfinite(interface_shear))
+        error->all(FLERR, "Fix sph/wall: shear_strength {} must be > 0", arg[iarg + 1]);
       iarg += 2;
     } else {
       error->all(FLERR, "Fix sph/wall: unknown keyword {}", arg[iarg]);

@@ -34,6 +34,8 @@ class FixSPHWall : public Fix {
   double distance_outside(const double *x) const { return side * (plane - x[axis]); }
   const double *velocity() const { return wall_velocity; }
   double beta_max() const { return max_beta; }
+  int normal_axis() const { return axis; }
+  double shear_strength() const { return interface_shear; }    // 0: bonded, never slips
 
  private:
   int axis;       // 0, 1, 2 for x, y, z
@@ -41,6 +43,7 @@ class FixSPHWall : public Fix {
   double plane;
   double wall_velocity[3];
   double max_beta;
+  double interface_shear;
   double dtv;
 
   void hold_virtual_particles();

@@ -503,6 +503,21 @@ void PairSPHSolid::wall_relative_velocity(int a, int b, double vrel[3]) const
       no_slip_beta(wall->distance_inside(x[a]), wall->distance_outside(x[b]), wall->beta_max());
   const double *vw = wall->velocity();
   for (int k = 0; k < 3; k++) vrel[k] = scale * (v[a][k] - vw[k]);
+  // a particle that slips on the interface shears freely along it: the virtual particle
+  // moves with it there, and only the normal part of the no-slip condition stays
+  if (wall_shear_share(a, wall) < 1.0)
+    for (int k = 0; k < 3; k++)
+      if (k != wall->normal_axis()) vrel[k] = 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   share of real atom a's shear stress that the wall's interface takes
+------------------------------------------------------------------------- */
+
+double PairSPHSolid::wall_shear_share(int a, const FixSPHWall *wall) const
+{
+  if (!(wall->shear_strength() > 0.0)) return 1.0;
+  return interface_shear_share(atom->smd_stress[a], wall->normal_axis(), wall->shear_strength());
 }
 
 /* ----------------------------------------------------------------------
@@ -1149,8 +1164,22 @@ void PairSPHSolid::wall_force_pair(int i, int j, double rsq, double delx, double
   }
   if (artificial_stress_flag)
     fn = artificial_stress_factor(w * inv_kernel_at_spacing, stress_exponent) - stress_offset;
-  // the virtual particle mirrors a: its stress, and the damage that stress carries
+  // the virtual particle mirrors a: its stress, and the damage that stress carries; an
+  // interface that slips passes on its shear strength only
+  const FixSPHWall *wall = walls[find_wall(mask[b])];
+  const double share = wall_shear_share(a, wall);
   const double *terms = scratch[a];
+  double mirrored[NTERMS];
+  if (share < 1.0) {
+    for (int k = 0; k < NTERMS; k++) mirrored[k] = terms[k];
+    const int n = wall->normal_axis();
+    for (int k = 0; k < 3; k++)
+      if (k != n) {
+        mirrored[PTERM + 3 * n + k] *= share;
+        mirrored[PTERM + 3 * k + n] *= share;
+      }
+    terms = mirrored;
+  }
   double t[3][3];
   momentum_pair_tensor<3, 1, 0>(terms, terms, pi_ab, fn, 1.0, 1.0, 1.0, t);
 

@@ -67,8 +67,10 @@ def test_bar_breaks_in_one_band_at_the_strength(lmp_run):
     assert broken.max() - broken.min() <= 2.0e-3    # a single band of at most three layers
 
 
-# the paper's trend with the paper's rule: its brittle damage
-MOULD_TEST = {"ramp": 0.02, "settle": 0.005, "strain": 0.02, "images": "no", "model": "brittle"}
+# the paper's trend with the paper's rule and loading: brittle damage, the plain ramp, no
+# damping, no gravity
+MOULD_TEST = {"ramp": 0.02, "settle": 0.005, "strain": 0.02, "images": "no", "model": "brittle",
+              "control": 0, "damping": 0, "gravity": "no"}
 
 
 def mould_2d(lmp_run, h, nprocs=1):
@@ -117,10 +119,9 @@ def test_mould_3d_coarse(lmp_run):
 def test_base_holds_the_layer_without_slip(lmp_run):
     """Elastic mould, damage off: next to the no-slip base the layer moves sideways far less
     than its free top (a frictionless base would let both move alike)."""
-    text = MOULD_3D.read_text().replace("fix             damage soil sph/damage model ${model}\n", "")
-    assert "sph/damage" not in text
-    lmp_run.script(text, name="in.mould", variables={"ramp": 0.005, "settle": 0.002,
-                                                     "strain": 0.005, "images": "no"})
+    lmp_run(MOULD_3D, variables={"ramp": 0.005, "settle": 0.002, "strain": 0.005,
+                                 "images": "no", "model": "none", "control": 0, "damping": 0,
+                                 "gravity": "no"})
     d = last_frame(lmp_run.workdir / "soil.dump")
     z0, shift = d["c_props[7]"], d["x"] - d["c_props[5]"]
     bottom, top = z0 <= z0.min() + 1e-9, z0 >= z0.max() - 1e-9
@@ -128,3 +129,31 @@ def test_base_holds_the_layer_without_slip(lmp_run):
     print(f"sideways movement, lowest row / top: {ratio:.3f}")
     assert ratio < 0.4
     assert d["z"].min() > 0.0
+
+
+# --- the quasi-static drying of the crack band (the examples' defaults) ---------------------
+
+def quasi_static_mould(lmp_run, ramp):
+    folder = lmp_run.workdir / f"ramp{ramp}"
+    folder.mkdir()
+    lmp_run(MOULD_2D, variables={"h": 0.008, "dx": 1e-3, "ramp": ramp, "images": "no",
+                                 "out": folder}, log=f"{folder}/log.lammps")
+    # time shrinkage cracks spacing cracked uplift through mean_gap spread debonded KE/SE
+    return np.loadtxt(folder / "cracks.dat")
+
+
+def test_quasi_static_drying_does_not_follow_the_loading_rate(lmp_run):
+    """Two ramps a factor 4 apart crack the coarse 2D mould alike, and the layer stays near
+    equilibrium once it cracks: the kinetic energy under 1 % of the strain energy."""
+    series = {ramp: quasi_static_mould(lmp_run, ramp) for ramp in (0.05, 0.2)}
+    for ramp, d in series.items():
+        first = np.argmax(d[:, 4] > 0)
+        print(f"ramp {ramp} s: {d[-1, 2]:.0f} cracks, mean gap {1e3 * d[-1, 7]:.2f} mm, "
+              f"first crack at shrinkage {d[first, 1]:.4f}, largest kinetic/strain energy "
+              f"after it {d[first:, 10].max():.2e}, counts {sorted(set(d[:, 2].astype(int)))}")
+        assert d[-1, 1] == pytest.approx(0.05)    # the drying finished
+        assert d[first:, 10].max() < 0.01
+        # the cracks come one after another: at least three distinct counts
+        assert len(set(d[:, 2].astype(int))) >= 3
+    counts = [d[-1, 2] for d in series.values()]
+    assert counts[0] >= 2 and abs(counts[0] - counts[1]) <= 1

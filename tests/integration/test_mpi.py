@@ -1,5 +1,5 @@
 """1, 2 and 3 MPI ranks on different processor grids, newton on and off, and OpenMP threads:
-the same elastic run."""
+the same elastic run, and the same crack band run (damage, and cracks that cut pairs)."""
 
 import numpy as np
 import pytest
@@ -33,18 +33,24 @@ variable        vz atom 0.03*cos(y/0.003)*z/0.006
 velocity        soil set v_vx 0 v_vz
 fix             integrate soil sph/solid
 fix             wall base sph/wall zlo 0.0
+${damage}
 timestep        5e-6
-compute         s soil property/atom sxx syy szz sxy sxz syz rho x0 y0 z0
+compute         s soil property/atom sxx syy szz sxy sxz syz rho x0 y0 z0 damage
 dump            out soil custom 200 final.dump id xu yu zu vx vy vz c_s[*]
 dump_modify     out sort id format float %.17g
 run             200
 """
 
 
-def final_state(lmp_run, nprocs, newton, correction, grid="* * *", extra_args=()):
+# a low strength, so that the block's strain cracks it
+CRACK_BAND = "fix damage soil sph/damage strength 1 1000 energy 1 1e-3"
+
+
+def final_state(lmp_run, nprocs, newton, correction, grid="* * *", extra_args=(), damage=""):
     px, py, pz = grid.split()
-    lmp_run.script(INPUT, variables={"newton": newton, "correction": correction,
-                                     "px": px, "py": py, "pz": pz}, nprocs=nprocs,
+    lmp_run.script(INPUT.replace("${damage}", damage),
+                   variables={"newton": newton, "correction": correction,
+                              "px": px, "py": py, "pz": pz}, nprocs=nprocs,
                    extra_args=extra_args)
     frames = list(dump_frames(lmp_run.workdir / "final.dump"))
     step, _, data = frames[-1]
@@ -88,3 +94,22 @@ def test_openmp_variant_agrees(lmp_run, ranks):
     for k in range(1, 7):
         c = f"c_s[{k}]"
         assert np.abs(threaded[c] - reference[c]).max() <= 1e-8 * stress_scale, c
+
+
+def test_crack_band_state_agrees_on_one_two_and_three_ranks(lmp_run):
+    """Damage, the stress it leaves and the cut pairs are the same whatever the ranks, the
+    grid and newton: the damage reaches ghosts, and the cut fields are merged exactly."""
+    reference = final_state(lmp_run, 1, "on", "yes", damage=CRACK_BAND)
+    damaged = reference["c_s[11]"] > 0
+    cracked = reference["c_s[11]"] >= 0.99
+    print(f"{damaged.sum()} damaged particles, {cracked.sum()} cracked, of {len(damaged)}")
+    assert damaged.sum() > 10 and cracked.sum() > 0
+    stress_scale = max(np.abs(reference[c]).max() for c in ("c_s[1]", "c_s[3]", "c_s[4]"))
+    for nprocs, newton, grid in ((2, "on", "2 1 1"), (3, "on", "1 1 3"), (2, "off", "* * *")):
+        other = final_state(lmp_run, nprocs, newton, "yes", grid, damage=CRACK_BAND)
+        assert np.abs(other["c_s[11]"] - reference["c_s[11]"]).max() <= 1e-8, (nprocs, grid)
+        for c in ("xu", "yu", "zu"):
+            assert np.abs(other[c] - reference[c]).max() <= 1e-8 * np.abs(reference[c]).max()
+        for k in range(1, 7):
+            c = f"c_s[{k}]"
+            assert np.abs(other[c] - reference[c]).max() <= 1e-8 * stress_scale, (nprocs, grid, c)

@@ -7,10 +7,13 @@ import pytest
 from conftest import EXAMPLES
 from sphsoil.lammps_output import dump_frames
 
-MOULD_2D = (EXAMPLES / "desiccation" / "in.desiccation2d").read_text()
+# the example's setup (every fix of the default drying: crack band, quasi-static control,
+# damping, gravity), without its runs
+MOULD_2D = (EXAMPLES / "desiccation" / "in.desiccation2d").read_text().split("# the drying:")[0]
 HALF = 1200    # steps: damage starts near step 700 in this loading
 
-SETTINGS = {"h": 0.004, "ramp": 0.004, "settle": 0.001, "strain": 0.004, "images": "no"}
+SETTINGS = {"h": 0.004, "ramp": 0.004, "settle": 0.001, "strain": 0.004, "images": "no",
+            "dumps": "no"}
 STATE = ("dump final soil custom 1 final.dump id x y vx vy c_props[*] c_more[*]\n"
          "dump_modify final sort id format float %.17g\n")
 MORE = "compute more soil property/atom rho sxy syz sxz\n"
@@ -19,29 +22,28 @@ MORE = "compute more soil property/atom rho sxy syz sxz\n"
 def continued_in_one_process(lmp_run):
     """The reference: two run commands in one process, the second with the same setup a
     restart gets (re-neighbouring, re-sorting, forces recomputed)."""
-    text = MOULD_2D.replace("run             ${steps}\n",
-                            f"run             {HALF}\n" + MORE + STATE +
-                            f"run             {HALF}\n")
-    text = text.replace("dump            soil soil custom", "#")
+    text = MOULD_2D + f"run             {HALF}\n" + MORE + STATE + f"run             {HALF}\n"
     lmp_run.script(text, name="in.reference", variables=SETTINGS, log="log.reference")
     return last_state(lmp_run.workdir / "final.dump"), shrinkage(lmp_run.workdir / "log.reference")
 
 
 def restarted(lmp_run):
-    first = MOULD_2D.replace("run             ${steps}\n",
-                             f"run             {HALF}\nwrite_restart   half.restart\n")
-    first = first.replace("dump            soil soil custom", "#")
+    first = MOULD_2D + f"run             {HALF}\nwrite_restart   half.restart\n"
     lmp_run.script(first, name="in.first", variables=SETTINGS, log="log.first")
     # the second half: geometry, atoms, pair style and the fixes' state come from the file;
     # the fixes are given again under their IDs, which hands them their saved state
+    dx = 0.5e-3
     lines = ["variable ramp index 0.004", "variable strain index 0.004", "variable rule index paper",
              "read_restart half.restart", "comm_modify vel yes",
              "group soil type 1", "group base type 2", "neigh_modify exclude group base base",
              # neighbour settings are not in restart files: the same as the first half
              "neighbor 1.5e-4 bin", "neigh_modify every 1 delay 0 check yes",
              "fix integrate soil sph/solid", "fix base base sph/wall ylo 0.0",
-             "fix dry soil sph/shrink ramp time ${ramp} strain ${strain} rule ${rule}",
-             "fix damage soil sph/damage",
+             "fix dry soil sph/shrink ramp time ${ramp} strain ${strain} rule ${rule} "
+             "control kinetic 0.01",
+             "fix damage soil sph/damage energy * 0.02",
+             "fix weight soil gravity 9.81 vector 0 -1 0",
+             f"fix damp soil viscous $(1330*{dx!r}^2/0.02)",
              "compute props soil property/atom damage sxx syy szz x0 y0", MORE.strip(),
              "thermo_style custom step time f_dry", "thermo 100",
              STATE.strip(), f"run {HALF}"]
