@@ -1436,6 +1436,17 @@ void PairSPHSolid::write_data(FILE *fp)
   }
 }
 
+/* ----------------------------------------------------------------------
+   "PairIJ Coeffs": materials are per type, so there are no pair coefficients
+   to write; a clear error instead of an empty section read_data would refuse
+------------------------------------------------------------------------- */
+
+void PairSPHSolid::write_data_all(FILE * /*fp*/)
+{
+  error->one(FLERR, "Pair style sph/solid: materials belong to atom types and have no "
+             "cross terms; write the data file with 'pair ii' (write_data's default)");
+}
+
 /* ---------------------------------------------------------------------- */
 
 double PairSPHSolid::memory_usage()
