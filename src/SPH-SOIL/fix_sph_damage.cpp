@@ -42,14 +42,14 @@ enum { DAMAGED = 0, DAMAGED_FRACTION, CRACKED, DISSIPATED, NVALUES };
 
 /* ----------------------------------------------------------------------
    fix ID group sph/damage [model softening|brittle] [law linear|exponential]
-       [strength types sigma_t] [energy types G_f] [band factor] [cut yes|no]
-       [residual keep|release]
+       [strength types sigma_t] [strength_field d_name] [energy types G_f]
+       [band factor] [cut yes|no] [residual keep|release]
 ------------------------------------------------------------------------- */
 
 FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), model(Model::SOFTENING), law(SofteningLaw::LINEAR),
     band_factor(DEFAULT_BAND_FACTOR), cut_pairs(-1), effective_stress(0), keep_residual(false),
-    band_width(0.0), released(0.0), pair(nullptr)
+    band_width(0.0), strength_field(nullptr), strength_index(-1), released(0.0), pair(nullptr)
 {
   if (!atom->style_match("sph/solid"))
     error->all(FLERR, "Fix sph/damage requires atom_style sph/solid");
@@ -79,6 +79,14 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
       if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage strength", error);
       parse_per_type("strength", arg[iarg + 1], arg[iarg + 2], strength_overrides);
       iarg += 3;
+    } else if (strcmp(arg[iarg], "strength_field") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage strength_field", error);
+      if (!utils::strmatch(arg[iarg + 1], "^d_"))
+        error->all(FLERR, "Fix sph/damage: strength_field {} must name a per-atom vector d_name "
+                   "of fix property/atom", arg[iarg + 1]);
+      delete[] strength_field;
+      strength_field = utils::strdup(arg[iarg + 1] + 2);
+      iarg += 2;
     } else if (strcmp(arg[iarg], "energy") == 0) {
       if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage energy", error);
       parse_per_type("energy", arg[iarg + 1], arg[iarg + 2], energy_overrides);
@@ -138,6 +146,7 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
 FixSPHDamage::~FixSPHDamage()
 {
   delete[] extlist;
+  delete[] strength_field;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -167,6 +176,7 @@ void *FixSPHDamage::extract(const char *name, int &dim)
   dim = 0;
   if (strcmp(name, "cut_pairs") == 0) return &cut_pairs;
   if (strcmp(name, "effective_stress") == 0) return &effective_stress;
+  if (strcmp(name, "strength_field") == 0) return &strength_index;
   if (strcmp(name, "strength_overrides") == 0) {
     dim = 1;
     return strength_overrides.data();
@@ -192,10 +202,51 @@ void FixSPHDamage::init()
   if (model == Model::SOFTENING)
     for (int t = 1; t <= atom->ntypes; t++) {
       const double energy = energy_overrides[t] > 0.0 ? energy_overrides[t] : pair->fracture_energy(t);
-      if (strengths[t] > 0.0 && energy > 0.0)
-        bands[t] = CrackBand(law, pair->material(t).youngs_modulus, strengths[t], energy, band_width);
+      // with a strength field the type's band gives only its modulus and fracture energy
+      const double strength = strengths[t] > 0.0 ? strengths[t] : (strength_field ? 1.0 : 0.0);
+      if (strength > 0.0 && energy > 0.0)
+        bands[t] = CrackBand(law, pair->material(t).youngs_modulus, strength, energy, band_width);
     }
+  strength_index = -1;
+  if (strength_field) {
+    int is_double = 0, cols = 0;
+    strength_index = atom->find_custom(strength_field, is_double, cols);
+    if (strength_index < 0 || !is_double || cols != 0)
+      error->all(FLERR, "Fix sph/damage {}: strength_field d_{} is not a per-atom vector of "
+                 "floating-point values (fix property/atom d_{})", id, strength_field,
+                 strength_field);
+    const double *field = atom->dvector[strength_index];
+    int bad = 0, any_bad = 0;
+    for (int i = 0; i < atom->nlocal; i++)
+      if ((atom->mask[i] & groupbit) && !(field[i] > 0.0 && std::isfinite(field[i]))) bad = 1;
+    MPI_Allreduce(&bad, &any_bad, 1, MPI_INT, MPI_MAX, world);
+    if (any_bad)
+      error->all(FLERR, "Fix sph/damage {}: strength_field d_{} holds a value that is not > 0 "
+                 "for an atom of the group", id, strength_field);
+    // the strongest particle has the shortest characteristic length: its band must hold
+    double strongest = 0.0, all_strongest = 0.0;
+    for (int i = 0; i < atom->nlocal; i++)
+      if (atom->mask[i] & groupbit) strongest = MAX(strongest, field[i]);
+    MPI_Allreduce(&strongest, &all_strongest, 1, MPI_DOUBLE, MPI_MAX, world);
+    if (model == Model::SOFTENING)
+      for (int t = 1; t <= atom->ntypes; t++)
+        if (bands[t].energy_per_volume() > 0.0 &&
+            CrackBand(law, bands[t].youngs_modulus(), all_strongest,
+                      bands[t].energy_per_volume() * band_width, band_width).snaps_back())
+          error->all(FLERR, "Fix sph/damage {}: the crack band of the strongest particle "
+                     "(strength {:.4g} in d_{}) would snap back: raise G_f or refine the "
+                     "particles", id, all_strongest, strength_field);
+  }
   check_types_present();
+}
+
+/* ----------------------------------------------------------------------
+   tensile strength of local atom i: its own with a strength field
+------------------------------------------------------------------------- */
+
+double FixSPHDamage::strength_of(int i) const
+{
+  return strength_index >= 0 ? atom->dvector[strength_index][i] : strengths[atom->type[i]];
 }
 
 /* ----------------------------------------------------------------------
@@ -212,9 +263,10 @@ void FixSPHDamage::check_types_present()
 
   for (int t = 1; t <= atom->ntypes; t++) {
     if (!all_present[t]) continue;
-    if (!(strengths[t] > 0.0))
+    if (!(strengths[t] > 0.0) && !strength_field)
       error->all(FLERR, "Fix sph/damage {}: no tensile strength for atom type {}: give it in "
-                 "pair_coeff (sigma_t) or with 'strength {} <value>'", id, t, t);
+                 "pair_coeff (sigma_t), with 'strength {} <value>' or a strength_field", id, t,
+                 t);
     if (model != Model::SOFTENING) continue;
     const double energy = energy_overrides[t] > 0.0 ? energy_overrides[t] : pair->fracture_energy(t);
     if (!(energy > 0.0))
@@ -223,13 +275,13 @@ void FixSPHDamage::check_types_present()
                  "brittle' for the paper's rule", id, t, t);
     // the faces of a crack must not part (leave each other's kernel) before it has taken
     // G_f: its opening at failure, about 2 G_f / sigma_t, must stay below the spacing
-    const double opening = 2.0 * energy / strengths[t];
+    const double opening = strengths[t] > 0.0 ? 2.0 * energy / strengths[t] : 0.0;
     if (opening > pair->particle_spacing() && comm->me == 0)
       error->warning(FLERR, "Fix sph/damage {}: a crack of atom type {} opens {:.3g} (2 G_f / "
                      "sigma_t) before it carries no stress, more than the particle spacing "
                      "{:.3g}: its faces part early and it takes less than G_f (doc/fracture.md)",
                      id, t, opening, pair->particle_spacing());
-    if (bands[t].snaps_back()) {
+    if (!strength_field && bands[t].snaps_back()) {
       const double lch = CrackBand::characteristic_length(pair->material(t).youngs_modulus,
                                                           strengths[t], energy);
       error->all(FLERR, "Fix sph/damage {}: the crack band of atom type {} would snap back: its "
@@ -260,9 +312,18 @@ template <int DIM> void FixSPHDamage::soften_atoms(int from, int to, int integra
   double *damage = atom->damage;
   const int *type = atom->type;
   const int *mask = atom->mask;
-  for (int i = from; i < to; i++)
-    if ((mask[i] & groupbit) && (mask[i] & integrated))
+  for (int i = from; i < to; i++) {
+    if (!(mask[i] & groupbit) || !(mask[i] & integrated)) continue;
+    if (strength_index < 0) {
       damage[i] = soften<DIM>(bands[type[i]], stress[i], damage[i]);
+    } else {
+      // a band of the atom's own strength, with the type's fracture energy
+      const CrackBand &typed = bands[type[i]];
+      const CrackBand own(law, typed.youngs_modulus(), strength_of(i),
+                          typed.energy_per_volume() * band_width, band_width);
+      damage[i] = soften<DIM>(own, stress[i], damage[i]);
+    }
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -279,7 +340,7 @@ void FixSPHDamage::fail_atoms(int from, int to, int integrated)
   const bool planar = domain->dimension == 2;
   for (int i = from; i < to; i++) {
     if (!(mask[i] & groupbit) || !(mask[i] & integrated) || damage[i] >= 1.0) continue;
-    const double strength = strengths[type[i]];
+    const double strength = strength_of(i);
     double before[6];
     for (int c = 0; c < 6; c++) before[c] = stress[i][c];
     if (planar ? apply_tensile_failure_2d(stress[i], strength)
@@ -316,7 +377,10 @@ void FixSPHDamage::count(double *totals)
     if (damage[i] > 0.0) local[DAMAGED] += 1.0;
     if (damage[i] >= CRACKED_DAMAGE) local[CRACKED] += 1.0;
     if (model == Model::SOFTENING && damage[i] > 0.0) {
-      const CrackBand &band = bands[atom->type[i]];
+      const CrackBand &typed = bands[atom->type[i]];
+      const CrackBand band = strength_index < 0 ? typed
+          : CrackBand(law, typed.youngs_modulus(), strength_of(i),
+                      typed.energy_per_volume() * band_width, band_width);
       local[DISSIPATED] +=
           atom->rmass[i] / atom->rho[i] * band.dissipated(band.history(damage[i]));
     }

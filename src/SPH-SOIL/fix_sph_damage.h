@@ -52,12 +52,15 @@ class FixSPHDamage : public Fix {
   std::vector<double> strengths;          // sigma_t per type
   std::vector<SPHSoil::CrackBand> bands;  // per type
   double band_width;
+  char *strength_field;                   // d_name of a per-atom strength, or nullptr
+  int strength_index;                     // its index among atom->dvector
   double released;                        // energy the paper's rule took away, this rank
   class PairSPHSolid *pair;
 
   void parse_per_type(const char *, const char *, const char *, std::vector<double> &);
   void check_types_present();
   template <int DIM> void soften_atoms(int, int, int);
+  double strength_of(int) const;
   void fail_atoms(int, int, int);
   void count(double *);
 };

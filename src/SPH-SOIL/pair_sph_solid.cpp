@@ -65,7 +65,7 @@ PairSPHSolid::PairSPHSolid(LAMMPS *lmp) :
     scratch(nullptr), volume(nullptr),
     correction_flag(1), moments_current(0), last_gradient_step(-1), crack_flag(0),
     crack_active(0), effective_stress_flag(0), crack_field(nullptr), crack_zone(nullptr),
-    crack_cut(nullptr), comm_stage(COMM_TERMS),
+    crack_cut(nullptr), strength_field(nullptr), comm_stage(COMM_TERMS),
     wall_groupbits(0)
 {
   single_enable = 0;
@@ -379,12 +379,15 @@ void PairSPHSolid::init_style()
   cut_strength.assign(atom->ntypes + 1, 0.0);
   for (int t = 1; t <= atom->ntypes; t++)
     cut_strength[t] = strengths[t] > 0.0 ? strengths[t] : 1.0e-3 * materials[t].youngs_modulus;
+  strength_field = nullptr;
   for (auto &fix : modify->get_fix_by_style("^sph/damage")) {
     int dim = 0;
     auto overrides = static_cast<double *>(fix->extract("strength_overrides", dim));
     if (overrides)
       for (int t = 1; t <= atom->ntypes; t++)
         if (overrides[t] > 0.0) cut_strength[t] = overrides[t];
+    auto field = static_cast<int *>(fix->extract("strength_field", dim));
+    if (field) strength_field = field;
   }
   if (crack_flag && !crack_field) nmax = 0;    // regrow with the crack arrays
   crack_active = 0;
@@ -596,7 +599,9 @@ void PairSPHSolid::update_crack_cuts(int from, int to)
     double largest = 0.0, smallest;
     if (planar) principal_in_plane(stress[i], largest, smallest);
     else largest = largest_principal(stress[i]);
-    crack_cut[i] = crack_band_cut(damage[i], largest, cut_strength[type[i]]);
+    const double strength = strength_field && *strength_field >= 0
+        ? atom->dvector[*strength_field][i] : cut_strength[type[i]];
+    crack_cut[i] = crack_band_cut(damage[i], largest, strength);
   }
 }
 

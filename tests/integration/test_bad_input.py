@@ -119,6 +119,13 @@ CASES = {
     "damage groups that overlap": (dict(extra="fix d1 all sph/damage model brittle strength 1 4000\n"
                                               "fix d2 all sph/damage model brittle strength 1 4000"),
                                    r"the groups of two sph/damage fixes share atoms"),
+    "damage strength field missing": (dict(extra="fix dmg all sph/damage model brittle "
+                                                   "strength_field d_none"),
+                                      r"strength_field d_none is not a per-atom vector"),
+    "damage strength field not positive": (dict(extra="fix p all property/atom d_s\n"
+                                                      "fix dmg all sph/damage model brittle "
+                                                      "strength_field d_s"),
+                                           r"strength_field d_s holds a value that is not > 0"),
     "damage wrong atom style": (dict(atom_style="atomic", set_lines="mass 1 1e-6",
                                      extra="fix dmg all sph/damage strength 1 4000"),
                                 r"(Fix sph/damage requires atom_style sph/solid|Pair style sph/solid requires atom_style sph/solid)"),

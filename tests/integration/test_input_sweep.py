@@ -229,6 +229,14 @@ STYLES = {
                 ("*", Types("types")), ("4000", Real("strength", lo=0.0)),
                 ("residual", Keyword("residual")), ("keep", Word("residual", "keep", "release")),
                 ("cut", Keyword("cut")), ("no", Boolean("cut"))]),
+    "fix sph/damage strength_field": dict(
+        style="sph/damage", before=PAIR + INTEGRATE + "fix prop all property/atom d_s\n"
+        "set group all d_s 4000\n", after=RUN,
+        tokens=[("fix", Fixed("command")), ("dmg", Fixed("ID")), ("all", Fixed("group")),
+                ("sph/damage", Fixed("style")),
+                ("model", Keyword("model")), ("brittle", Word("model", "softening", "brittle")),
+                ("strength_field", Keyword("strength_field")),
+                ("d_s", Word("strength field", "d_s"))]),
     "fix sph/wall": dict(
         style="sph/wall", before=PAIR + "fix integrate material sph/solid\n", after=RUN,
         tokens=[("fix", Fixed("command")), ("base", Fixed("ID")), ("low", Fixed("group")),
@@ -238,7 +246,9 @@ STYLES = {
                 ("velocity", Keyword("velocity")),
                 ("0", Real("velocity")), ("0", Real("velocity")), ("0", Real("velocity")),
                 ("beta_max", Keyword("beta_max")),
-                ("1.5", Real("beta_max", lo=1.0, lo_open=False))]),
+                ("1.5", Real("beta_max", lo=1.0, lo_open=False)),
+                ("shear_strength", Keyword("shear_strength")),
+                ("2000", Real("shear_strength", lo=0.0))]),
     "compute sph/cracks": dict(
         style="sph/cracks", before=PAIR + INTEGRATE, after="thermo_style custom step c_cracks[1]\n" + RUN,
         tokens=[("compute", Fixed("command")), ("cracks", Fixed("ID")), ("all", Fixed("group")),
