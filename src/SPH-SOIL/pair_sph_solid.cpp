@@ -11,6 +11,7 @@
 #include "pair_sph_solid.h"
 
 #include "atom.h"
+#include "citeme.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -36,6 +37,17 @@ using namespace LAMMPS_NS;
 using namespace SPHSoil;
 
 namespace {
+const char cite_sph_soil[] =
+    "pair_style sph/solid, SPH-SOIL package: doi:10.48550/arXiv.1503.01172\n\n"
+    "@inproceedings{Bui2015,\n"
+    " author = {Bui, H. H. and Nguyen, G. D. and Kodikara, J. and Sanchez, M.},\n"
+    " title = {Soil cracking modelling using the mesh-free {SPH} method},\n"
+    " booktitle = {{ANZ} 2015: 12th Australia New Zealand Conference on Geomechanics},\n"
+    " publisher = {ISSMGE},\n"
+    " pages = {122--129},\n"
+    " year = {2015}\n"
+    "}\n\n";
+
 // One scratch row per atom serves both passes.  First pass: velocity gradient, then the
 // moment matrix M (its inverse after the pass).  Force pass: the force terms of
 // sph_momentum.h, (sigma / rho^2) M^-1, Gray's R and, where cracks cut pairs, the tensile
@@ -68,6 +80,7 @@ PairSPHSolid::PairSPHSolid(LAMMPS *lmp) :
     crack_cut(nullptr), strength_field(nullptr), comm_stage(COMM_TERMS),
     wall_groupbits(0)
 {
+  if (lmp->citeme) lmp->citeme->add(cite_sph_soil);
   single_enable = 0;
   restartinfo = 1;
   writedata = 1;
