@@ -35,12 +35,18 @@ def plate(lmp, folder, resolution, form, eps):
            "2.05"]
     subprocess.run(cmd, cwd=folder, check=True, env=dict(os.environ, OMP_NUM_THREADS="1"))
     t, y = np.loadtxt(folder / "tip.dat", unpack=True)
-    period, _ = period_from_crossings(np.r_[0.0, t[1:]], np.r_[0.0, y[1:]], min_crossings=4)
+    # two periods (four crossings) where the run holds them, else the one period it holds
+    for crossings in (4, 3):
+        period, _ = period_from_crossings(np.r_[0.0, t[1:]], np.r_[0.0, y[1:]],
+                                          min_crossings=crossings)
+        if period is not None:
+            break
     thermo = thermo_runs(folder / "log.lammps")[0]
     energy = thermo["TotEng"]
     return {"resolution": resolution, "form": form, "eps": eps,
             "period_error": period / theory_period() - 1.0 if period else float("nan"),
             "energy_kept": energy[-1] / energy[0], "energy_low": energy.min() / energy[0],
+            "energy_high": energy.max() / energy[0],
             "wall": sum(loop_times(folder / "log.lammps"))}
 
 
@@ -108,12 +114,13 @@ def main():
                 f"`examples/plate/artificial_stress.py{' --quick' if args.quick else ''}`: "
                 "the 3D plate periodic across a width of two particles, wall clamp, V_f = 0.01, "
                 "2.05 periods (one process per run, two runs at a time on the 2-core machine).\n\n"
-                "| dx | form | eps | period error | energy at the end | lowest energy | "
-                "wall (s) |\n|---|---|---|---|---|---|---|\n")
+                "| dx | form | eps | period error | energy at the end | lowest | highest | "
+                "wall (s) |\n|---|---|---|---|---|---|---|---|\n")
         for r in rows:
             f.write(f"| H/{r['resolution']} | {r['form']} | {r['eps']:g} | "
                     f"{100 * r['period_error']:+.2f} % | {100 * r['energy_kept']:.1f} % | "
-                    f"{100 * r['energy_low']:.1f} % | {r['wall']:.0f} |\n")
+                    f"{100 * r['energy_low']:.1f} % | {100 * r['energy_high']:.1f} % | "
+                    f"{r['wall']:.0f} |\n")
         f.write("\nTraction a fully cracked layer passes on, as a share of the intact one "
                 "(a block in uniform tension 4 kPa, artificial stress 0.3 4):\n\n"
                 "| form | cracks cut pairs | no cut |\n|---|---|---|\n")
