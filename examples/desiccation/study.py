@@ -33,6 +33,9 @@ def run_case(lmp, args, h, folder):
     cmd = [lmp, "-in", str(script), "-log", "log.lammps", "-screen", "none", "-nocite",
            "-var", "h", str(h), "-var", "dx", str(args.dx), "-var", "rule", args.rule,
            "-var", "ramp", str(args.ramp), "-var", "settle", str(args.settle)]
+    for setting in args.set:
+        name, value = setting.split("=", 1)
+        cmd += ["-var", name, value]
     if args.np > 1:
         cmd = ["mpirun", "-np", str(args.np), "--oversubscribe"] + \
               (["--allow-run-as-root"] if os.geteuid() == 0 else []) + cmd
@@ -44,7 +47,8 @@ def run_case(lmp, args, h, folder):
     natoms = next(int(l.split()[1]) for l in open(folder / "log.lammps")
                   if l.startswith("Created") and "atoms" in l)
     return {"h": h, "cracks": int(last[2]), "spacing": last[3], "damaged": last[4],
-            "uplift": last[5], "wall": wall, "loop": sum(loop_times(folder / "log.lammps")),
+            "uplift": last[5], "through": int(last[6]), "mean_gap": last[7], "spread": last[8],
+            "debonded": last[9], "wall": wall, "loop": sum(loop_times(folder / "log.lammps")),
             "soil_particles": natoms}
 
 
@@ -57,12 +61,15 @@ def main():
     parser.add_argument("--ramp", type=float, default=0.05)
     parser.add_argument("--settle", type=float, default=0.01)
     parser.add_argument("--np", type=int, default=1)
+    parser.add_argument("--set", nargs="*", default=[], metavar="NAME=VALUE",
+                        help="further -var settings of the input (model=brittle, energy=0.05, ...)")
     parser.add_argument("--lmp", default=str(ROOT / "build" / "lmp"))
     parser.add_argument("--out", default=str(HERE / "out"))
     parser.add_argument("--doc", default=str(ROOT / "doc"))
     args = parser.parse_args()
 
-    tag = f"{args.dim}d_dx{args.dx * 1e3:g}mm_{args.rule}"
+    tag = f"{args.dim}d_dx{args.dx * 1e3:g}mm_{args.rule}" + "".join(
+        f"_{setting.replace('=', '')}" for setting in args.set)
     out = pathlib.Path(args.out) / tag
     doc = pathlib.Path(args.doc)
     images = doc / "images"
@@ -105,12 +112,15 @@ def main():
                 f"--rule {args.rule} --ramp {args.ramp:g} --settle {args.settle:g} --np {args.np}`.\n"
                 "Measures of `compute sph/cracks` (see doc/compute_sph_cracks.rst) at the end of "
                 "the run, 5 % shrinkage.\n\n")
-        f.write("| h (mm) | particles | cracks | spacing (mm) | spacing / h | damaged fraction | "
-                "tip uplift (mm) | wall time (s) |\n|---|---|---|---|---|---|---|---|\n")
+        f.write("| h (mm) | particles | cracks | through | mean gap (mm) | gap spread (mm) | "
+                "spacing (mm) | spacing / h | cracked fraction | tip uplift (mm) | "
+                "debonded (mm) | wall time (s) |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n")
         for r in rows:
             f.write(f"| {r['h'] * 1e3:g} | {r['soil_particles']} | {r['cracks']} | "
+                    f"{r['through']} | {r['mean_gap'] * 1e3:.2f} | {r['spread'] * 1e3:.2f} | "
                     f"{r['spacing'] * 1e3:.2f} | {r['spacing'] / r['h']:.2f} | "
-                    f"{r['damaged']:.3f} | {r['uplift'] * 1e3:.3f} | {r['wall']:.0f} |\n")
+                    f"{r['damaged']:.3f} | {r['uplift'] * 1e3:.3f} | {r['debonded'] * 1e3:.1f} | "
+                    f"{r['wall']:.0f} |\n")
         f.write(f"\n![trend](images/{plot.name})\n\n")
         for h in args.h:
             f.write(f"![h = {h * 1e3:g} mm](images/cracks_{tag}_h{h * 1e3:g}mm.png)\n\n")
