@@ -728,7 +728,10 @@ void PairSPHSolid::run_gradient_pass(int ifrom, int ito, double **rows, double *
       (correction_flag != 0);
   switch (key) {
 #define SPH_SOIL_GRADIENT_CASE(D, N, C) \
-  case (D == 3) << 2 | N << 1 | C: gradient_pass<D, N, C>(ifrom, ito, rows, drho); break;
+  case (D == 3) << 2 | N << 1 | C: \
+    if (crack_active) gradient_pass<D, N, C, 1>(ifrom, ito, rows, drho); \
+    else gradient_pass<D, N, C, 0>(ifrom, ito, rows, drho); \
+    break;
     SPH_SOIL_GRADIENT_CASE(2, 0, 0)
     SPH_SOIL_GRADIENT_CASE(2, 0, 1)
     SPH_SOIL_GRADIENT_CASE(2, 1, 0)
@@ -746,7 +749,7 @@ void PairSPHSolid::run_gradient_pass(int ifrom, int ito, double **rows, double *
    tensors (in 2D the z row and column stay zero: plane strain)
 ------------------------------------------------------------------------- */
 
-template <int DIM, int NEWTON, int CORRECT>
+template <int DIM, int NEWTON, int CORRECT, int CRACK>
 void PairSPHSolid::gradient_pass(int ifrom, int ito, double **rows, double *drho)
 {
   double **x = atom->x;
@@ -769,7 +772,7 @@ void PairSPHSolid::gradient_pass(int ifrom, int ito, double **rows, double *drho
   constexpr int mslot[6] = {0, 1, DIM == 2 ? 3 : 2, 3, 4, 5};
 
   const double *cut = crack_cut;
-  const double *zone = crack_active ? crack_zone : nullptr;
+  const double *zone = crack_zone;
 
   for (int ii = ifrom; ii < ito; ii++) {
     const int i = ilist[ii];
@@ -778,7 +781,7 @@ void PairSPHSolid::gradient_pass(int ifrom, int ito, double **rows, double *drho
     const double volume_i = vol[i], mass_i = rmass[i];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    const bool cracked_i = zone && zone[i] > 0.0;
+    const bool cracked_i = CRACK && zone[i] > 0.0;
     double Li[DIM][DIM] = {}, Mi[NMOMENT] = {}, drho_i = 0.0;
 
     for (int jj = 0; jj < jnum; jj++) {
@@ -805,7 +808,7 @@ void PairSPHSolid::gradient_pass(int ifrom, int ito, double **rows, double *drho
       // near a crack each atom weighs the other by w (sph_crack.h): an intact particle stops
       // seeing the opening of a crack next to it, a cracked one keeps seeing both faces
       double volume_j = vol[j], volume_ij = volume_i, mass_j = rmass[j], mass_ij = mass_i;
-      if (cracked_i && zone[j] > 0.0) {
+      if (CRACK && cracked_i && zone[j] > 0.0) {
         double to_j[3] = {0.0, 0.0, 0.0};
         for (int k = 0; k < DIM; k++) to_j[k] = -del[k];
         const double crossing = pair_crossing(i, j, to_j);
@@ -962,7 +965,8 @@ void PairSPHSolid::run_force_pass(int ifrom, int ito, double **f, void *tally_co
   switch (key) {
 #define SPH_SOIL_FORCE_CASE(D, N, T, V, S) \
   case (D == 3) << 4 | N << 3 | T << 2 | V << 1 | S: \
-    force_pass<D, N, T, V, S>(ifrom, ito, f, tally_context); \
+    if (crack_active) force_pass<D, N, T, V, S, 1>(ifrom, ito, f, tally_context); \
+    else force_pass<D, N, T, V, S, 0>(ifrom, ito, f, tally_context); \
     break;
 #define SPH_SOIL_FORCE_CASES(D, N, T) \
   SPH_SOIL_FORCE_CASE(D, N, T, 0, 0) SPH_SOIL_FORCE_CASE(D, N, T, 0, 1) \
@@ -1032,7 +1036,7 @@ double PairSPHSolid::strain_energy(int i) const
 
 /* ---------------------------------------------------------------------- */
 
-template <int DIM, int NEWTON, int TALLY, int VISCOUS, int STABILISED>
+template <int DIM, int NEWTON, int TALLY, int VISCOUS, int STABILISED, int CRACK>
 void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_context)
 {
   // flat views of LAMMPS's contiguous per-atom arrays, for gathers in the SIMD loop
@@ -1052,7 +1056,7 @@ void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_contex
   const int exponent = stress_exponent, walls_present = wall_groupbits;
   const double *tf = scratch[0];
   constexpr int stride = NSCRATCH;
-  const double *zone = crack_active ? crack_zone : nullptr;
+  const double *zone = crack_zone;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
@@ -1065,7 +1069,7 @@ void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_contex
     const double mass_i = rmass[i], rho_i = rho[i];
     const int mask_i = mask[i];
     // pairs of two atoms in the crack zone may be cracked: they take the scalar path
-    const bool cracked_i = zone && zone[i] > 0.0;
+    const bool cracked_i = CRACK && zone[i] > 0.0;
     const double *speed_i = mean_sound_speed[type[i]];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
@@ -1092,7 +1096,7 @@ void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_contex
         }
         const bool inside = rsq < cutoff_sq;
         const bool wall = (mask_i | mask[j]) & walls_present;
-        const bool cracked = cracked_i && zone[j] > 0.0;
+        const bool cracked = CRACK && cracked_i && zone[j] > 0.0;
         special |= (inside && (wall || cracked));
         const bool use = inside && !wall && !cracked;
 
@@ -1140,7 +1144,7 @@ void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_contex
           if (!(rsq < cutoff_sq)) continue;
           if ((mask_i | mask[j]) & walls_present)
             wall_force_pair(i, j, rsq, delx, dely, delz, f, tally_context);
-          else if (cracked_i && zone[j] > 0.0)
+          else if (CRACK && cracked_i && zone[j] > 0.0)
             cracked_force_pair(i, j, rsq, delx, dely, delz, f, tally_context);
         }
     }

@@ -140,8 +140,10 @@ class PairSPHSolid : public Pair {
   virtual void tally_one(void *, int, double, double, double, double, double, double);
   void run_gradient_pass(int, int, double **, double *);
   void run_force_pass(int, int, double **, void *);
-  template <int DIM, int NEWTON, int CORRECT> void gradient_pass(int, int, double **, double *);
-  template <int DIM, int NEWTON, int TALLY, int VISCOUS, int STABILISED>
+  // CRACK: some particle is damaged and cracks cut pairs (crack_active)
+  template <int DIM, int NEWTON, int CORRECT, int CRACK>
+  void gradient_pass(int, int, double **, double *);
+  template <int DIM, int NEWTON, int TALLY, int VISCOUS, int STABILISED, int CRACK>
   void force_pass(int, int, double **, void *);
 };
 
