@@ -245,11 +245,16 @@ void PairSPHSolid::coeff(int narg, char **arg)
   int ilo, ihi, jlo, jhi;
   utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
-  if (ilo != jlo || ihi != jhi)
+  if (ilo != jlo || ihi != jhi) {
+    // a cross pair follows from its two types' materials; 'from_types' is what
+    // write_data pair ij and write_coeff write for it, so that their files read back
+    if (narg == 3 && strcmp(arg[2], "from_types") == 0) return;
     error->all(FLERR,
                "Pair coeff sph/solid: materials are per atom type, so the two type arguments "
-               "{} {} must name the same types (e.g. pair_coeff 1 1 or pair_coeff * *)",
+               "{} {} must name the same types (e.g. pair_coeff 1 1 or pair_coeff * *); a "
+               "cross pair takes only 'from_types'",
                arg[0], arg[1]);
+  }
 
   ElasticMaterial m;
   double strength = 0.0, energy = 0.0;
@@ -1441,6 +1446,22 @@ void PairSPHSolid::read_restart(FILE *fp)
 }
 
 /* ----------------------------------------------------------------------
+   one type's material as pair_coeff reads it after the type arguments:
+   E nu rho0 [sigma_t [G_f]]
+------------------------------------------------------------------------- */
+
+void PairSPHSolid::write_material(FILE *fp, int type) const
+{
+  const ElasticMaterial &m = materials[type];
+  utils::print(fp, "{:.16g} {:.16g} {:.16g}", m.youngs_modulus, m.poisson_ratio,
+               m.reference_density);
+  if (strengths[type] > 0.0) utils::print(fp, " {:.16g}", strengths[type]);
+  if (strengths[type] > 0.0 && fracture_energies[type] > 0.0)
+    utils::print(fp, " {:.16g}", fracture_energies[type]);
+  utils::print(fp, "\n");
+}
+
+/* ----------------------------------------------------------------------
    "Pair Coeffs" section of a data file: type E nu rho0 [sigma_t [G_f]]
 ------------------------------------------------------------------------- */
 
@@ -1448,25 +1469,29 @@ void PairSPHSolid::write_data(FILE *fp)
 {
   for (int i = 1; i <= atom->ntypes; i++) {
     if (!material_set[i]) continue;
-    const ElasticMaterial &m = materials[i];
-    utils::print(fp, "{} {:.16g} {:.16g} {:.16g}", i, m.youngs_modulus, m.poisson_ratio,
-                 m.reference_density);
-    if (strengths[i] > 0.0) utils::print(fp, " {:.16g}", strengths[i]);
-    if (strengths[i] > 0.0 && fracture_energies[i] > 0.0)
-      utils::print(fp, " {:.16g}", fracture_energies[i]);
-    utils::print(fp, "\n");
+    utils::print(fp, "{} ", i);
+    write_material(fp, i);
   }
 }
 
 /* ----------------------------------------------------------------------
-   "PairIJ Coeffs": materials are per type, so there are no pair coefficients
-   to write; a clear error instead of an empty section read_data would refuse
+   "PairIJ Coeffs" section and write_coeff: the materials on the diagonal,
+   'from_types' for the cross pairs, which have no coefficients of their own
 ------------------------------------------------------------------------- */
 
-void PairSPHSolid::write_data_all(FILE * /*fp*/)
+void PairSPHSolid::write_data_all(FILE *fp)
 {
-  error->one(FLERR, "Pair style sph/solid: materials belong to atom types and have no "
-             "cross terms; write the data file with 'pair ii' (write_data's default)");
+  for (int i = 1; i <= atom->ntypes; i++) {
+    if (!material_set[i]) continue;
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (!material_set[j]) continue;
+      utils::print(fp, "{} {} ", i, j);
+      if (i == j)
+        write_material(fp, i);
+      else
+        utils::print(fp, "from_types\n");
+    }
+  }
 }
 
 /* ---------------------------------------------------------------------- */

@@ -113,6 +113,7 @@ class PairSPHSolid : public Pair {
   void setup_kernel();
   void grow_atom_arrays();
   void set_material(int, const SPHSoil::ElasticMaterial &, double, double);
+  void write_material(FILE *, int) const;
   void read_material_file(const char *, const char *, SPHSoil::ElasticMaterial &, double &,
                           double &);
   void check_atoms();

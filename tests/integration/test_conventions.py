@@ -1,5 +1,5 @@
-"""Latent defects a maintainer found: two integrators sharing one shrinkage, and write_data's
-'pair ij' mode."""
+"""Latent defects a maintainer found: two integrators sharing one shrinkage, and the
+materials written by write_data (pair ii and pair ij) and write_coeff."""
 
 import numpy as np
 import pytest
@@ -50,8 +50,59 @@ write_dump all custom final.dump c_s[*]
         assert np.allclose(sxx, 4e6 * strain, rtol=1e-6)
 
 
-def test_write_data_pair_ij_is_a_clear_error(lmp_run):
-    output = lmp_run.script(BLOCK + "write_data out.data pair ij\n", expect_error=True)
-    assert "materials belong to atom types and have no cross terms" in lammps_error(output)
-    lmp_run.script(BLOCK + "write_data out.data pair ii\n")
-    assert "Pair Coeffs" in (lmp_run.workdir / "out.data").read_text()
+TWO_TYPES = """
+units si
+atom_style sph/solid
+atom_modify map array
+comm_modify vel yes
+boundary p p p
+"""
+
+TWO_MATERIALS = """
+pair_style sph/solid 0.001
+neighbor 0.0003 bin
+"""
+
+
+@pytest.mark.parametrize("mode", ["pair ii", "pair ij", "coeff"])
+def test_materials_of_two_types_read_back(lmp_run, mode):
+    """write_data (pair ii and pair ij) and write_coeff must write files that read back
+    into the same materials: the diagonal carries each type's material, a cross pair
+    'from_types'.  A cross pair with coefficients stays an error."""
+    write = {"pair ii": "write_data out.data pair ii",
+             "pair ij": "write_data out.data pair ij",
+             "coeff": "write_data out.data nocoeff\nwrite_coeff out.coeff"}[mode]
+    lmp_run.script(TWO_TYPES + """
+lattice sc 0.001 origin 0.5 0.5 0.5
+region box block 0 4 0 4 0 4
+create_box 2 box
+create_atoms 1 box
+set group all type/fraction 2 0.5 7
+set group all mass $(1330*1e-9)
+set group all sph/rho 1330
+""" + TWO_MATERIALS + """
+pair_coeff 1 1 4e6 0.2 1330 5000 0.3
+pair_coeff 2 2 2e6 0.3 1500
+run 0
+write_data reference.data pair ii
+""" + write + "\n")
+    readback = TWO_TYPES + TWO_MATERIALS + "read_data out.data\n"
+    if mode == "coeff":
+        assert "pair_coeff 1 2 from_types" in (lmp_run.workdir / "out.coeff").read_text()
+        readback += "include out.coeff\n"
+    lmp_run.script(readback + "write_data back.data pair ii\n")
+
+    def materials(name):
+        text = (lmp_run.workdir / name).read_text()
+        return [line.strip() for line in
+                text.split("Pair Coeffs")[1].split("Atoms")[0].splitlines() if line.strip()]
+
+    reference = materials("reference.data")
+    assert reference[1:] == ["1 4000000 0.2 1330 5000 0.3", "2 2000000 0.3 1500"]
+    assert materials("back.data") == reference
+
+
+def test_cross_pair_coefficients_are_a_clear_error(lmp_run):
+    output = lmp_run.script(BLOCK.replace("create_box 1", "create_box 2") +
+                            "pair_coeff 1 2 4e6 0.2 1330\n", expect_error=True)
+    assert "a cross pair takes only 'from_types'" in lammps_error(output)

@@ -196,8 +196,10 @@ TEST(CrackCut, OpenCracksCutClosedOnesDoNot)
 {
   EXPECT_EQ(crack_band_cut(0.0, 5e3, SIGMA_T), 0.0);
   EXPECT_EQ(crack_band_cut(1.0, 2.0 * SIGMA_T, SIGMA_T), 1.0);
-  EXPECT_DOUBLE_EQ(crack_band_cut(0.8, 2.0 * SIGMA_T, SIGMA_T), 0.8);
-  EXPECT_DOUBLE_EQ(crack_band_cut(1.0, 0.5 * SIGMA_T, SIGMA_T), 0.5);    // closing
+  // d = 0.8 at twice the strength carries 0.4 sigma_t: the softening took 60 % of it
+  EXPECT_DOUBLE_EQ(crack_band_cut(0.8, 2.0 * SIGMA_T, SIGMA_T), 0.6);
+  EXPECT_DOUBLE_EQ(crack_band_cut(0.8, 0.5 * SIGMA_T, SIGMA_T), 0.9 * 0.5);    // closing
+  EXPECT_DOUBLE_EQ(crack_band_cut(1.0, 0.5 * SIGMA_T, SIGMA_T), 0.5);          // closing
   EXPECT_EQ(crack_band_cut(1.0, -100.0, SIGMA_T), 0.0);                  // closed
 }
 
