@@ -23,6 +23,7 @@
 #include "group.h"
 #include "memory.h"
 #include "pair_sph_solid.h"
+#include "sph_damage.h"
 #include "update.h"
 
 #include <algorithm>
@@ -30,12 +31,10 @@
 #include <cstring>
 
 using namespace LAMMPS_NS;
+using SPHSoil::CRACKED_DAMAGE;
 
 namespace {
 constexpr double BIG = 1.0e300;
-// a particle is cracked from this damage on (as for fix sph/damage; the exponential law of
-// the crack band never reaches 1)
-constexpr double CRACKED_DAMAGE = 0.99;
 // a bottom cell that has lifted by this share of the bin width has let go of the base
 constexpr double LIFTED = 0.25;
 enum {

@@ -35,8 +35,6 @@ namespace {
 // three resolutions (doc/fracture.md)
 constexpr double DEFAULT_BAND_FACTOR = 1.7;
 constexpr double MAX_BAND_FACTOR = 100.0;
-// a particle counts as cracked from this damage on (the exponential law never reaches 1)
-constexpr double CRACKED_DAMAGE = 0.99;
 enum { DAMAGED = 0, DAMAGED_FRACTION, CRACKED, DISSIPATED, NVALUES };
 }    // namespace
 
@@ -176,11 +174,6 @@ void *FixSPHDamage::extract(const char *name, int &dim)
   dim = 0;
   if (strcmp(name, "cut_pairs") == 0) return &cut_pairs;
   if (strcmp(name, "effective_stress") == 0) return &effective_stress;
-  if (strcmp(name, "strength_field") == 0) return &strength_index;
-  if (strcmp(name, "strength_overrides") == 0) {
-    dim = 1;
-    return strength_overrides.data();
-  }
   return nullptr;
 }
 

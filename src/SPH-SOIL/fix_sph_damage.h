@@ -39,6 +39,11 @@ class FixSPHDamage : public Fix {
   bool scales_rate_by_damage() const { return model == Model::BRITTLE; }
   void update(int from, int to, int integrated);
 
+  // pair sph/solid reads how this fix's cracks cut pairs
+  bool cuts_pairs() const { return cut_pairs; }
+  bool stress_is_effective() const { return effective_stress; }
+  double strength_of(int) const;    // sigma_t of local atom i, valid after init()
+
  private:
   enum class Model { BRITTLE, SOFTENING };
 
@@ -60,7 +65,6 @@ class FixSPHDamage : public Fix {
   void parse_per_type(const char *, const char *, const char *, std::vector<double> &);
   void check_types_present();
   template <int DIM> void soften_atoms(int, int, int);
-  double strength_of(int) const;
   void fail_atoms(int, int, int);
   void count(double *);
 };

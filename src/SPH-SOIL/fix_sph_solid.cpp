@@ -44,7 +44,8 @@ constexpr double DEFAULT_CFL = 0.3;    // dt = cfl h / c (Monaghan's 0.3 with vi
 ------------------------------------------------------------------------- */
 
 FixSPHSolid::FixSPHSolid(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), dtv(0.0), dtf(0.0), cfl(DEFAULT_CFL), pair(nullptr)
+    Fix(lmp, narg, arg), dtv(0.0), dtf(0.0), cfl(DEFAULT_CFL), pair(nullptr),
+    rate_scaled_groupbits(0)
 {
   int iarg = 3;
   while (iarg < narg) {
@@ -90,6 +91,9 @@ void FixSPHSolid::init()
   damages.clear();
   for (auto &fix : modify->get_fix_by_style("^sph/damage"))
     damages.push_back(dynamic_cast<FixSPHDamage *>(fix));
+  rate_scaled_groupbits = 0;
+  for (auto &dmg : damages)
+    if (dmg->scales_rate_by_damage()) rate_scaled_groupbits |= dmg->groupbit;
   // one damage rule per particle
   int overlap = 0;
   for (int i = 0; i < atom->nlocal; i++) {
@@ -221,9 +225,7 @@ void FixSPHSolid::advance_state()
     const double L[3][3] = {{g[0], g[1], g[2]}, {g[3], g[4], g[5]}, {g[6], g[7], g[8]}};
     // the paper's rule scales the rate by 1 - d (eq. 10); the crack band advances the
     // effective stress at the intact stiffness
-    double intact = 1.0;
-    for (auto &dmg : damages)
-      if ((mask[i] & dmg->groupbit) && dmg->scales_rate_by_damage()) intact = 1.0 - damage[i];
+    const double intact = mask[i] & rate_scaled_groupbits ? 1.0 - damage[i] : 1.0;
     jaumann_hooke_update(L, dtv, m.bulk_modulus(), m.shear_modulus(), intact, stress[i]);
     if (!(rho[i] > 0.0)) bad_density = MAX(bad_density, i);
     if (!std::isfinite(stress[i][0] + stress[i][1] + stress[i][2] + stress[i][3] + stress[i][4] +

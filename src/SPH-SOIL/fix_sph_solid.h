@@ -43,6 +43,7 @@ class FixSPHSolid : public Fix {
   std::vector<FixSPHShrink *> shrinks;
   std::vector<double> shrink_increments;    // this step's shrinkage, one per shrink fix
   std::vector<FixSPHDamage *> damages;
+  int rate_scaled_groupbits;    // atoms whose stress rate the paper's rule scales by 1 - d
 
   void check_timestep();
   void advance_state();

@@ -16,6 +16,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix.h"
+#include "fix_sph_damage.h"
 #include "fix_sph_wall.h"
 #include "force.h"
 #include "memory.h"
@@ -50,8 +51,7 @@ const char cite_sph_soil[] =
 
 // One scratch row per atom serves both passes.  First pass: velocity gradient, then the
 // moment matrix M (its inverse after the pass).  Force pass: the force terms of
-// sph_momentum.h, (sigma / rho^2) M^-1, Gray's R and, where cracks cut pairs, the tensile
-// part Q.  The gradient is spent by then (fix sph/solid has advanced the stress with it)
+// sph_momentum.h: (sigma / rho^2) M^-1 and Gray's R.  The gradient is spent by then (fix sph/solid has advanced the stress with it)
 // and M^-1 is read out before P overwrites it.
 constexpr int GRADIENT = 0, NGRADIENT = 9, MOMENT = 9, NFIRST_PASS = 15;
 constexpr int NSCRATCH = NFIRST_PASS > NTERMS ? NFIRST_PASS : NTERMS;
@@ -77,7 +77,7 @@ PairSPHSolid::PairSPHSolid(LAMMPS *lmp) :
     scratch(nullptr), volume(nullptr),
     correction_flag(1), moments_current(0), last_gradient_step(-1), crack_flag(0),
     crack_active(0), effective_stress_flag(0), crack_field(nullptr), crack_zone(nullptr),
-    crack_cut(nullptr), strength_field(nullptr), comm_stage(COMM_TERMS),
+    crack_cut(nullptr), comm_stage(COMM_TERMS),
     wall_groupbits(0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_sph_soil);
@@ -383,29 +383,15 @@ void PairSPHSolid::init_style()
     wall_groupbits |= wall->groupbit;
   }
 
-  // fix sph/damage asks for cracks that cut pairs (the force terms then carry Q), and under
-  // the crack band model the atoms' stress is their effective stress
+  // fix sph/damage asks for cracks that cut pairs, and under the crack band model the atoms'
+  // stress is their effective stress; each fix owns the strength of its atoms
   crack_flag = effective_stress_flag = 0;
+  damage_fixes.clear();
   for (auto &fix : modify->get_fix_by_style("^sph/damage")) {
-    int dim = 0;
-    auto cuts = static_cast<int *>(fix->extract("cut_pairs", dim));
-    if (cuts && *cuts) crack_flag = 1;
-    auto effective = static_cast<int *>(fix->extract("effective_stress", dim));
-    if (effective && *effective) effective_stress_flag = 1;
-  }
-  // the strength that scales a crack's cut: fix sph/damage's if it overrides pair_coeff's
-  cut_strength.assign(atom->ntypes + 1, 0.0);
-  for (int t = 1; t <= atom->ntypes; t++)
-    cut_strength[t] = strengths[t] > 0.0 ? strengths[t] : 1.0e-3 * materials[t].youngs_modulus;
-  strength_field = nullptr;
-  for (auto &fix : modify->get_fix_by_style("^sph/damage")) {
-    int dim = 0;
-    auto overrides = static_cast<double *>(fix->extract("strength_overrides", dim));
-    if (overrides)
-      for (int t = 1; t <= atom->ntypes; t++)
-        if (overrides[t] > 0.0) cut_strength[t] = overrides[t];
-    auto field = static_cast<int *>(fix->extract("strength_field", dim));
-    if (field) strength_field = field;
+    auto damage_fix = dynamic_cast<FixSPHDamage *>(fix);
+    damage_fixes.push_back(damage_fix);
+    if (damage_fix->cuts_pairs()) crack_flag = 1;
+    if (damage_fix->stress_is_effective()) effective_stress_flag = 1;
   }
   if (crack_flag && !crack_field) nmax = 0;    // regrow with the crack arrays
   crack_active = 0;
@@ -607,19 +593,21 @@ void PairSPHSolid::update_crack_cuts(int from, int to)
 {
   double **stress = atom->smd_stress;
   const double *damage = atom->damage;
-  const int *type = atom->type;
+  const int *mask = atom->mask;
   const bool planar = domain->dimension == 2;
   for (int i = from; i < to; i++) {
-    if (!(damage[i] > 0.0) || !effective_stress_flag) {
+    const FixSPHDamage *owner = nullptr;
+    if (damage[i] > 0.0 && effective_stress_flag)
+      for (const auto damage_fix : damage_fixes)
+        if (mask[i] & damage_fix->groupbit) owner = damage_fix;
+    if (!owner) {
       crack_cut[i] = damage[i];    // the paper's rule: a failed particle is a crack
       continue;
     }
     double largest = 0.0, smallest;
     if (planar) principal_in_plane(stress[i], largest, smallest);
     else largest = largest_principal(stress[i]);
-    const double strength = strength_field && *strength_field >= 0
-        ? atom->dvector[*strength_field][i] : cut_strength[type[i]];
-    crack_cut[i] = crack_band_cut(damage[i], largest, strength);
+    crack_cut[i] = crack_band_cut(damage[i], largest, owner->strength_of(i));
   }
 }
 
@@ -1219,9 +1207,9 @@ void PairSPHSolid::wall_force_pair(int i, int j, double rsq, double delx, double
 }
 
 /* ----------------------------------------------------------------------
-   force-pass contribution of a pair in the crack zone: its damage D_ij
-   (sph_crack.h) takes away the tensile part of its stresses and its
-   artificial stress
+   force-pass contribution of a pair in the crack zone: the pair physics
+   of sph_momentum.h, weighted by w_ab = 1 - max(c_b, crossing) of
+   sph_crack.h, the share of the pair the crack leaves
 ------------------------------------------------------------------------- */
 
 void PairSPHSolid::cracked_force_pair(int i, int j, double rsq, double delx, double dely,

@@ -100,8 +100,7 @@ class PairSPHSolid : public Pair {
   double *crack_cut;               // how much of its pairs a crack through the atom takes
   double **crack_field;            // gradient of the cut (3) and largest neighbouring cut
   double *crack_zone;              // > 0 where a pair of the atom can be cut
-  std::vector<double> cut_strength;    // per type: sigma_t, which scales the cut
-  const int *strength_field;       // fix sph/damage's per-atom strength (index), or nullptr
+  std::vector<class FixSPHDamage *> damage_fixes;    // they own each atom's strength
   enum { COMM_TERMS, COMM_FIRST_PASS, COMM_CRACKS, COMM_CUTS };
   int comm_stage;
 

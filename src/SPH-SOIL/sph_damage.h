@@ -73,6 +73,9 @@ namespace SPHSoil {
 
   enum class SofteningLaw { LINEAR, EXPONENTIAL };
 
+  // a particle counts as cracked from this damage on (the exponential law never reaches 1)
+  constexpr double CRACKED_DAMAGE = 0.99;
+
   class CrackBand {
    public:
     CrackBand() = default;

@@ -32,9 +32,7 @@ namespace SPHSoil {
     return 2.0 * hv * (beta * hv - alpha * mean_sound_speed * d) / (d * d * density_sum);
   }
 
-  // R_a = V diag(Rbar_i) V^T with Rbar_i = -eps s_i / rho_a^2 for tensile principal stresses
-  // s_i > 0 and 0 otherwise: -eps / rho_a^2 times the positive part of sigma.  Returns false
-  // (and zeroes R) when sigma has no tension.
+  // Gray's R of a stress whose tensile (positive) part is given: -eps / rho_a^2 times it
   inline void artificial_stress_of_tensile(const double tensile[6], double inv_rho_sq,
                                           double epsilon, double R[6])
   {
@@ -42,6 +40,9 @@ namespace SPHSoil {
     for (int c = 0; c < 6; c++) R[c] = scale * tensile[c];
   }
 
+  // R_a = V diag(Rbar_i) V^T with Rbar_i = -eps s_i / rho_a^2 for tensile principal stresses
+  // s_i > 0 and 0 otherwise: -eps / rho_a^2 times the positive part of sigma.  Returns false
+  // (and zeroes R) when sigma has no tension.
   inline bool artificial_stress(const double sigma[6], double inv_rho_sq, double epsilon,
                                 double R[6])
   {

@@ -11,6 +11,8 @@
 #ifndef LMP_SPH_SOIL_WALL_H
 #define LMP_SPH_SOIL_WALL_H
 
+#include "sph_tensor.h"
+
 #include <cmath>
 
 namespace LAMMPS_NS {
@@ -30,7 +32,7 @@ namespace SPHSoil {
   // its shear stress the wall takes, 1 while it holds, below 1 once it slips.
   inline double interface_shear_share(const double sigma[6], int axis, double strength)
   {
-    constexpr int shear[3][2] = {{3, 4}, {3, 5}, {4, 5}};    // xy xz | xy yz | xz yz
+    constexpr int shear[3][2] = {{XY, XZ}, {XY, YZ}, {XZ, YZ}};    // the plane x, y or z
     const double a = sigma[shear[axis][0]], b = sigma[shear[axis][1]];
     const double traction = std::sqrt(a * a + b * b);
     return traction > strength ? strength / traction : 1.0;
