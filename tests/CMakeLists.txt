@@ -7,7 +7,9 @@ include(GoogleTest)
 
 file(GLOB SPH_SOIL_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
 add_executable(sph_soil_unit_tests ${SPH_SOIL_UNIT_TESTS})
-target_include_directories(sph_soil_unit_tests PRIVATE ${SPH_SOIL_PKG_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+# the physics core uses LAMMPS's header-only math helpers (math_const.h, math_special.h)
+target_include_directories(sph_soil_unit_tests PRIVATE ${SPH_SOIL_PKG_DIR} ${LAMMPS_SOURCE_DIR}/src
+  ${CMAKE_CURRENT_SOURCE_DIR}/unit)
 target_link_libraries(sph_soil_unit_tests PRIVATE GTest::gtest_main Eigen3::Eigen)
 target_compile_options(sph_soil_unit_tests PRIVATE -Wall -Wextra)
 gtest_discover_tests(sph_soil_unit_tests TEST_PREFIX "unit.")

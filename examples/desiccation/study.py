@@ -23,6 +23,7 @@ import numpy as np
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 sys.path.insert(0, str(ROOT / "tools"))
+from sphsoil.launch import mpirun  # noqa: E402
 from sphsoil.lammps_output import dump_frames, loop_times  # noqa: E402
 from sphsoil.pictures import layer_pictures  # noqa: E402
 
@@ -37,8 +38,7 @@ def run_case(lmp, args, h, folder):
         name, value = setting.split("=", 1)
         cmd += ["-var", name, value]
     if args.np > 1:
-        cmd = ["mpirun", "-np", str(args.np), "--oversubscribe"] + \
-              (["--allow-run-as-root"] if os.geteuid() == 0 else []) + cmd
+        cmd = mpirun(args.np) + cmd
     env = dict(os.environ, LAMMPS_POTENTIALS=str(ROOT / "potentials"), OMP_NUM_THREADS="1")
     start = time.time()
     subprocess.run(cmd, cwd=folder, env=env, check=True)

@@ -23,6 +23,7 @@ import numpy as np
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 sys.path.insert(0, str(ROOT / "tools"))
+from sphsoil.launch import mpirun  # noqa: E402
 from sphsoil.lammps_output import loop_times  # noqa: E402
 from sphsoil.plate import period_from_crossings, theory_period  # noqa: E402
 
@@ -53,8 +54,7 @@ def run(case, args, folder):
     for k, v in variables.items():
         cmd += ["-var", k, str(v)]
     if args.np > 1:
-        cmd = ["mpirun", "-np", str(args.np), "--oversubscribe"] + \
-              (["--allow-run-as-root"] if os.geteuid() == 0 else []) + cmd
+        cmd = mpirun(args.np) + cmd
     log = folder / "log.lammps"
     if not (args.reuse and log.exists() and "Total wall time" in log.read_text()):
         subprocess.run(cmd, cwd=folder, check=True, env=dict(os.environ, OMP_NUM_THREADS="1"))

@@ -65,28 +65,48 @@ constexpr double MIN_H_OVER_DX = 1.0, MAX_H_OVER_DX = 3.0;
 // dp and the particles' own size m/rho must agree within this factor: dp sets the kernel
 // width, so a unit slip in either silently changes the model
 constexpr double SPACING_TOLERANCE = 2.0;
+// the defaults of pair_style sph/solid (doc/pair_sph_solid.rst)
+constexpr double DEFAULT_H_OVER_DX = 1.3;
+constexpr double DEFAULT_ALPHA = 1.0, DEFAULT_BETA = 1.0;
+constexpr double DEFAULT_STRESS_EPSILON = 0.3;
+constexpr int DEFAULT_STRESS_EXPONENT = 4;
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
 
 PairSPHSolid::PairSPHSolid(LAMMPS *lmp) :
-    Pair(lmp), spacing(0.0), h_over_dx(1.3), viscosity_flag(1), alpha(1.0), beta(1.0),
-    artificial_stress_flag(1), stress_epsilon(0.3), stress_exponent(4), continuity_flag(1),
-    stress_form(MEAN_FREE), stress_offset(0.0), mean_sound_speed(nullptr), cutoff(0.0),
+    Pair(lmp), spacing(0.0), stress_offset(0.0), mean_sound_speed(nullptr), cutoff(0.0),
     inv_kernel_at_spacing(0.0), viscosity_h_sq_eps(0.0), nmax(0),
     scratch(nullptr), volume(nullptr),
-    correction_flag(1), moments_current(0), last_gradient_step(-1), crack_flag(0),
+    moments_current(0), last_gradient_step(-1), crack_flag(0),
     crack_active(0), effective_stress_flag(0), crack_field(nullptr), crack_zone(nullptr),
     crack_cut(nullptr), comm_stage(COMM_TERMS),
     wall_groupbits(0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_sph_soil);
+  set_defaults();
   single_enable = 0;
   restartinfo = 1;
   writedata = 1;
   manybody_flag = 1;    // forces depend on per-atom state, not on pair distances alone
   comm_forward = NTERMS + 3;          // terms, density, damage and cut
   comm_reverse = NFIRST_PASS + 1;       // first-pass sums and the density rate
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHSolid::set_defaults()
+{
+  h_over_dx = DEFAULT_H_OVER_DX;
+  viscosity_flag = 1;
+  alpha = DEFAULT_ALPHA;
+  beta = DEFAULT_BETA;
+  artificial_stress_flag = 1;
+  stress_epsilon = DEFAULT_STRESS_EPSILON;
+  stress_exponent = DEFAULT_STRESS_EXPONENT;
+  stress_form = MEAN_FREE;
+  continuity_flag = 1;
+  correction_flag = 1;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -132,16 +152,7 @@ void PairSPHSolid::settings(int narg, char **arg)
 {
   if (narg < 1) utils::missing_cmd_args(FLERR, "pair_style sph/solid", error);
 
-  // a repeated pair_style command starts again from the defaults
-  h_over_dx = 1.3;
-  viscosity_flag = 1;
-  alpha = beta = 1.0;
-  artificial_stress_flag = 1;
-  stress_epsilon = 0.3;
-  stress_exponent = 4;
-  continuity_flag = 1;
-  correction_flag = 1;
-  stress_form = MEAN_FREE;
+  set_defaults();    // a repeated pair_style command starts again from the defaults
 
   spacing = utils::numeric(FLERR, arg[0], false, lmp);
   if (!(spacing > 0.0))

@@ -124,6 +124,7 @@ class PairSPHSolid : public Pair {
   void cracked_force_pair(int, int, double, double, double, double, double **, void *);
   void scan_cracks();
   void update_crack_cuts(int, int);
+  void set_defaults();
   int any_damage() const;
   double pair_crossing(int, int, const double *) const;
   void tally_strain_energy();

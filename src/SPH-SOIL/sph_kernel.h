@@ -8,7 +8,8 @@
 #ifndef LMP_SPH_SOIL_KERNEL_H
 #define LMP_SPH_SOIL_KERNEL_H
 
-#include <cmath>
+#include "math_const.h"
+#include "math_special.h"
 
 namespace LAMMPS_NS {
 namespace SPHSoil {
@@ -21,11 +22,11 @@ namespace SPHSoil {
     CubicSplineKernel(double smoothing_length, int dimension) :
         h(smoothing_length), inv_h(1.0 / smoothing_length)
     {
-      constexpr double pi = 3.14159265358979323846;
-      double sigma = 1.0 / pi;
+      using MathConst::MY_PI;
+      double sigma = 1.0 / MY_PI;
       if (dimension == 1) sigma = 2.0 / 3.0;
-      else if (dimension == 2) sigma = 10.0 / (7.0 * pi);
-      norm = sigma * std::pow(inv_h, dimension);
+      else if (dimension == 2) sigma = 10.0 / (7.0 * MY_PI);
+      norm = sigma * MathSpecial::powint(inv_h, dimension);
       grad_norm = norm * inv_h * inv_h;
     }
 

@@ -51,15 +51,10 @@ namespace SPHSoil {
     return tensile;
   }
 
-  // f_ab^n = (W(r_ab) / W(dp))^n for an integer exponent n >= 1, by repeated squaring
+  // f_ab^n = (W(r_ab) / W(dp))^n for an integer exponent n >= 1
   inline double artificial_stress_factor(double kernel_ratio, int exponent)
   {
-    double result = 1.0, base = kernel_ratio;
-    for (int e = exponent; e > 0; e >>= 1) {
-      if (e & 1) result *= base;
-      base *= base;
-    }
-    return result;
+    return MathSpecial::powint(kernel_ratio, exponent);
   }
 
   // On a regular lattice a smooth stress field makes the pair term f^n (R_a + R_b) act like an

@@ -6,19 +6,12 @@ import re
 import subprocess
 
 import pytest
+from sphsoil.launch import mpirun  # noqa: F401 (the tests import it from here)
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples"
 POTENTIALS = ROOT / "potentials"
 LMP = os.environ.get("SPH_SOIL_LMP", str(ROOT / "build" / "lmp"))
-
-
-def mpirun(nprocs):
-    """Command prefix that starts nprocs MPI ranks on this machine, root or not."""
-    cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe"]
-    if os.geteuid() == 0:
-        cmd.append("--allow-run-as-root")
-    return cmd
 
 
 class LammpsRun:

@@ -1,30 +1,25 @@
 """Readers for the LAMMPS output the examples write: log thermo tables and text dumps."""
 
+import pathlib
+import sys
+
 import numpy as np
+
+
+def _log_file_reader():
+    """LAMMPS's own log reader (lammps.formats), from the build when it is not installed."""
+    try:
+        from lammps.formats import LogFile
+    except ImportError:
+        sys.path.append(str(pathlib.Path(__file__).resolve().parents[2] / "build" / "python"))
+        from lammps.formats import LogFile
+    return LogFile
 
 
 def thermo_runs(log_path):
     """Thermo tables of a LAMMPS log file, one dict {column: array} per run."""
-    runs, header, rows = [], None, []
-    with open(log_path) as f:
-        for line in f:
-            words = line.split()
-            if words[:1] == ["Step"] or (len(words) > 1 and words[0] == "Step"):
-                header, rows = words, []
-                continue
-            if header is None:
-                continue
-            if line.startswith("Loop time"):
-                runs.append({k: np.array([r[i] for r in rows]) for i, k in enumerate(header)})
-                header = None
-                continue
-            try:
-                rows.append([float(w) for w in words])
-            except ValueError:
-                continue
-            if len(rows[-1]) != len(header):
-                rows.pop()
-    return runs
+    log = _log_file_reader()(str(log_path))
+    return [{k: np.array(v) for k, v in run.items()} for run in log.runs]
 
 
 def dump_frames(path):
