@@ -27,10 +27,6 @@
 #include <cmath>
 #include <cstring>
 
-#if defined(_OPENMP)
-#include <omp.h>
-#endif
-
 using namespace LAMMPS_NS;
 using namespace FixConst;
 using namespace SPHSoil;
@@ -131,8 +127,8 @@ void FixSPHSolid::check_timestep()
 {
   const double stable = stable_timestep();
   if (comm->me == 0)
-    utils::logmesg(lmp, "Fix sph/solid {}: P-wave speed {:.6g}, h {:.6g}, stable timestep "
-                   "{:.6g} (cfl {}), timestep {:.6g}\n", id, pair->max_sound_speed(),
+    utils::logmesg(lmp, "Fix {} {}: P-wave speed {:.6g}, h {:.6g}, stable timestep "
+                   "{:.6g} (cfl {}), timestep {:.6g}\n", style, id, pair->max_sound_speed(),
                    pair->smoothing_length(), stable, cfl, update->dt);
   if (update->dt > stable)
     error->all(FLERR, "Fix sph/solid {}: timestep {:.6g} exceeds the stable timestep {:.6g} = "
@@ -144,22 +140,27 @@ void FixSPHSolid::check_timestep()
 
 void FixSPHSolid::initial_integrate(int /*vflag*/)
 {
+  const int blown = drift_loop();
+  if (blown >= 0) report_blow_up(blown, "moves more than a smoothing length in one step");
+}
+
+/* ----------------------------------------------------------------------
+   half kick and drift of local atoms [from, to).  A particle crossing more
+   than a smoothing length in one step (or a non-finite velocity, which
+   fails the same test) means the run has blown up: returns the last such
+   atom, or -1, so that the run stops before the dumps fill with garbage
+------------------------------------------------------------------------- */
+
+int FixSPHSolid::drift_atoms(int from, int to)
+{
   double **x = atom->x;
   double **v = atom->v;
   double **f = atom->f;
   const double *rmass = atom->rmass;
   const int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
-
-  // a particle crossing more than a smoothing length in one step (or a non-finite velocity,
-  // which fails the same test) means the run has blown up: stop before the dumps fill
-  // with garbage, naming the particle
   const double limit = pair->smoothing_length() * pair->smoothing_length();
   int blown = -1;
-#if defined(_OPENMP)
-#pragma omp parallel for num_threads(comm->nthreads) schedule(static) reduction(max : blown)
-#endif
-  for (int i = 0; i < nlocal; i++)
+  for (int i = from; i < to; i++)
     if (mask[i] & groupbit) {
       const double dtfm = dtf / rmass[i];
       for (int k = 0; k < 3; k++) {
@@ -169,7 +170,12 @@ void FixSPHSolid::initial_integrate(int /*vflag*/)
       const double step_sq = dtv * dtv * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
       if (!(step_sq < limit)) blown = MAX(blown, i);
     }
-  if (blown >= 0) report_blow_up(blown, "moves more than a smoothing length in one step");
+  return blown;
+}
+
+int FixSPHSolid::drift_loop()
+{
+  return drift_atoms(0, atom->nlocal);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -196,27 +202,34 @@ void FixSPHSolid::pre_force(int /*vflag*/)
 
 void FixSPHSolid::advance_state()
 {
+  for (std::size_t k = 0; k < shrinks.size(); k++) shrink_increments[k] = shrinks[k]->increment();
+  // no error may leave a thread of fix sph/solid/omp: a blow-up is reported after the loop
+  int bad_density = -1, bad_stress = -1;
+  advance_loop(bad_density, bad_stress);
+  if (bad_density >= 0) report_blow_up(bad_density, "has a non-positive or non-finite density");
+  if (bad_stress >= 0) report_blow_up(bad_stress, "has a non-finite stress");
+  for (auto &dmg : damages) damage_loop(dmg);
+}
+
+/* ----------------------------------------------------------------------
+   density and stress of local atoms [from, to) over the step: continuity,
+   the Jaumann-Hooke update and the shrinkage; the last atom with a bad
+   density or stress, or -1
+------------------------------------------------------------------------- */
+
+void FixSPHSolid::advance_atoms(int from, int to, int &bad_density, int &bad_stress)
+{
   double **stress = atom->smd_stress;
   double *rho = atom->rho;
-  double *drho = atom->drho;
+  const double *drho = atom->drho;
   const double *damage = atom->damage;
   const int *type = atom->type;
   const int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
   const bool continuity = pair->continuity();
-
-  for (std::size_t s = 0; s < shrinks.size(); s++) shrink_increments[s] = shrinks[s]->increment();
   const int nshrinks = shrinks.size();
   const double *increments = shrink_increments.data();
 
-  // particles are independent here: with -sf omp / package omp the loop is threaded, and
-  // a blow-up is reported after it (no error may leave a thread)
-  int bad_density = -1, bad_stress = -1;
-#if defined(_OPENMP)
-#pragma omp parallel for num_threads(comm->nthreads) schedule(static) \
-    reduction(max : bad_density, bad_stress)
-#endif
-  for (int i = 0; i < nlocal; i++) {
+  for (int i = from; i < to; i++) {
     if (!(mask[i] & groupbit)) continue;
     if (continuity) rho[i] += dtv * drho[i];
 
@@ -232,45 +245,49 @@ void FixSPHSolid::advance_state()
                        stress[i][5]))
       bad_stress = MAX(bad_stress, i);
 
-    for (int s = 0; s < nshrinks; s++)
-      if (mask[i] & shrinks[s]->groupbit)
-        add_shrinkage(shrinks[s]->modulus(type[i]), increments[s], intact, stress[i]);
+    for (int k = 0; k < nshrinks; k++)
+      if (mask[i] & shrinks[k]->groupbit)
+        add_shrinkage(shrinks[k]->modulus(type[i]), increments[k], intact, stress[i]);
   }
-  if (bad_density >= 0) report_blow_up(bad_density, "has a non-positive or non-finite density");
-  if (bad_stress >= 0) report_blow_up(bad_stress, "has a non-finite stress");
+}
 
-  for (auto &dmg : damages) {
-#if defined(_OPENMP)
-#pragma omp parallel num_threads(comm->nthreads)
-    {
-      const int nthreads = omp_get_num_threads(), tid = omp_get_thread_num();
-      const int chunk = (nlocal + nthreads - 1) / nthreads;
-      dmg->update(MIN(nlocal, tid * chunk), MIN(nlocal, (tid + 1) * chunk), groupbit);
+void FixSPHSolid::advance_loop(int &bad_density, int &bad_stress)
+{
+  advance_atoms(0, atom->nlocal, bad_density, bad_stress);
+}
+
+void FixSPHSolid::damage_loop(FixSPHDamage *damage)
+{
+  damage->update(0, atom->nlocal, groupbit);
+}
+
+/* ----------------------------------------------------------------------
+   second half kick of local atoms [from, to)
+------------------------------------------------------------------------- */
+
+void FixSPHSolid::kick_atoms(int from, int to)
+{
+  double **v = atom->v;
+  double **f = atom->f;
+  const double *rmass = atom->rmass;
+  const int *mask = atom->mask;
+  for (int i = from; i < to; i++)
+    if (mask[i] & groupbit) {
+      const double dtfm = dtf / rmass[i];
+      for (int k = 0; k < 3; k++) v[i][k] += dtfm * f[i][k];
     }
-#else
-    dmg->update(0, nlocal, groupbit);
-#endif
-  }
+}
+
+void FixSPHSolid::kick_loop()
+{
+  kick_atoms(0, atom->nlocal);
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixSPHSolid::final_integrate()
 {
-  double **v = atom->v;
-  double **f = atom->f;
-  const double *rmass = atom->rmass;
-  const int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
-
-#if defined(_OPENMP)
-#pragma omp parallel for num_threads(comm->nthreads) schedule(static)
-#endif
-  for (int i = 0; i < nlocal; i++)
-    if (mask[i] & groupbit) {
-      const double dtfm = dtf / rmass[i];
-      for (int k = 0; k < 3; k++) v[i][k] += dtfm * f[i][k];
-    }
+  kick_loop();
 }
 
 /* ---------------------------------------------------------------------- */

@@ -36,6 +36,17 @@ class FixSPHSolid : public Fix {
 
   double stable_timestep() const;
 
+ protected:
+  // the per-atom work of a step on local atoms [from, to); the loops run it over all local
+  // atoms, and fix sph/solid/omp splits them among threads
+  int drift_atoms(int, int);
+  void advance_atoms(int, int, int &, int &);
+  void kick_atoms(int, int);
+  virtual int drift_loop();
+  virtual void advance_loop(int &, int &);
+  virtual void damage_loop(FixSPHDamage *);
+  virtual void kick_loop();
+
  private:
   double dtv, dtf;
   double cfl;

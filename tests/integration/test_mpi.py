@@ -82,13 +82,14 @@ def test_ranks_and_newton_agree(lmp_run, correction):
 
 @pytest.mark.parametrize("ranks", [1, 2])
 def test_openmp_variant_agrees(lmp_run, ranks):
-    """pair sph/solid/omp on two threads (and on two ranks of two threads) against the serial
-    style: the threads only reorder sums."""
+    """pair sph/solid/omp and fix sph/solid/omp on two threads (and on two ranks of two
+    threads) against the serial styles: the threads only reorder sums."""
     reference = final_state(lmp_run, 1, "on", "yes")
     stress_scale = max(np.abs(reference[c]).max() for c in ("c_s[1]", "c_s[3]", "c_s[4]"))
     threaded = final_state(lmp_run, ranks, "on", "yes", extra_args=("-sf", "omp", "-pk", "omp", "2"))
     log = (lmp_run.workdir / "log.lammps").read_text()
     assert "pair sph/solid/omp" in log and "set 2 OpenMP thread(s) per MPI task" in log
+    assert "Fix sph/solid/omp" in log    # the fix's own threaded variant
     for c in ("xu", "yu", "zu"):
         assert np.abs(threaded[c] - reference[c]).max() <= 1e-8 * np.abs(reference[c]).max()
     for k in range(1, 7):
