@@ -2,8 +2,9 @@
 # Memory and undefined-behaviour checks of the package: its unit tests and small runs of the
 # elastic solid, the bonded layer with damage and the 2D mould, serial, on 2 MPI ranks and
 # on 2 OpenMP threads.  Any report fails it.
-#   bash tools/sanitize.sh              AddressSanitizer + UndefinedBehaviorSanitizer: a
-#                                       separate build in build-sanitize/ (~40 min cold)
+#   bash tools/sanitize.sh              AddressSanitizer (with its leak check) +
+#                                       UndefinedBehaviorSanitizer: a separate build in
+#                                       build-sanitize/ (~40 min cold)
 #   bash tools/sanitize.sh --valgrind   valgrind memcheck: a portable build in build-valgrind/
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
@@ -32,7 +33,9 @@ else
     cmake -S "$sph_soil_root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPH_SOIL_SANITIZE=ON
   fi
   cmake --build "$build" -j "$sph_soil_jobs" --target lmp sph_soil_unit_tests
-  export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:halt_on_error=1
+  # leaks are checked too; Open MPI's own start-up allocations are suppressed (tools/lsan.supp)
+  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:halt_on_error=1
+  export LSAN_OPTIONS=suppressions=$sph_soil_root/tools/lsan.supp:print_suppressions=0
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   check=()
   small="-var resolution 5"
