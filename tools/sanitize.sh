@@ -34,8 +34,11 @@ else
   fi
   cmake --build "$build" -j "$sph_soil_jobs" --target lmp sph_soil_unit_tests
   # leaks are checked too; Open MPI's own start-up allocations are suppressed (tools/lsan.supp)
-  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:halt_on_error=1
+  export ASAN_OPTIONS=detect_leaks=1:fast_unwind_on_malloc=0:abort_on_error=1:halt_on_error=1
   export LSAN_OPTIONS=suppressions=$sph_soil_root/tools/lsan.supp:print_suppressions=0
+  # Open MPI is built without frame pointers (hence the slow unwinder) and unloads its
+  # components at exit: either would hide their names from the suppressions
+  export OMPI_MCA_mca_base_component_disable_dlclose=1
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   check=()
   small="-var resolution 5"
