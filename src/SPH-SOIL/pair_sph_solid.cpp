@@ -1087,6 +1087,9 @@ void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_contex
       double out[3][PAIR_BLOCK];
       int special = 0;
       for (int k = 0; k < nblock; k++) js[k] = jlist[first + k] & NEIGHMASK;
+      // near a crack each pair carries the weights of sph_crack.h, 1 elsewhere
+      double share_i[PAIR_BLOCK], share_j[PAIR_BLOCK], share_stabilised[PAIR_BLOCK];
+      if (CRACK) crack_weights(i, cracked_i, js, nblock, share_i, share_j, share_stabilised);
 
 #if defined(_OPENMP)
 #pragma omp simd reduction(| : special)
@@ -1100,9 +1103,8 @@ void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_contex
         }
         const bool inside = rsq < cutoff_sq;
         const bool wall = (mask_i | mask[j]) & walls_present;
-        const bool cracked = CRACK && cracked_i && zone[j] > 0.0;
-        special |= (inside && (wall || cracked));
-        const bool use = inside && !wall && !cracked;
+        special |= (inside && wall);
+        const bool use = inside && !wall;
 
         const double r = sqrt(rsq);
         double w = 0.0, gw;
@@ -1119,7 +1121,11 @@ void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_contex
         }
         if (STABILISED) fn = artificial_stress_factor(w * inv_w_spacing, exponent) - offset;
         double t[3][3];
-        momentum_pair_tensor<DIM, STABILISED, 0>(terms_i, terms_j, pi_ab, fn, 1.0, 1.0, 1.0, t);
+        if (CRACK)
+          momentum_pair_tensor<DIM, STABILISED, 1>(terms_i, terms_j, pi_ab, fn, share_i[k],
+                                                   share_j[k], share_stabilised[k], t);
+        else
+          momentum_pair_tensor<DIM, STABILISED, 0>(terms_i, terms_j, pi_ab, fn, 1.0, 1.0, 1.0, t);
         // force on i: m_i m_j T grad_i W_ij with grad_i W_ij = gw del
         const double scale = use ? mass_i * rmass[j] * gw : 0.0;
         for (int a = 0; a < DIM; a++) {
@@ -1148,8 +1154,6 @@ void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_contex
           if (!(rsq < cutoff_sq)) continue;
           if ((mask_i | mask[j]) & walls_present)
             wall_force_pair(i, j, rsq, delx, dely, delz, f, tally_context);
-          else if (CRACK && cracked_i && zone[j] > 0.0)
-            cracked_force_pair(i, j, rsq, delx, dely, delz, f, tally_context);
         }
     }
     for (int a = 0; a < DIM; a++) f[i][a] += fi[a];
@@ -1218,50 +1222,26 @@ void PairSPHSolid::wall_force_pair(int i, int j, double rsq, double delx, double
 }
 
 /* ----------------------------------------------------------------------
-   force-pass contribution of a pair in the crack zone: the pair physics
-   of sph_momentum.h, weighted by w_ab = 1 - max(c_b, crossing) of
-   sph_crack.h, the share of the pair the crack leaves
+   the weights of sph_crack.h for the force pass of atom i with a block of
+   neighbours js: w_ij = 1 - max(c_j, crossing) for the stress of i,
+   w_ji for the stress of j, 1 - max(c_i, c_j, crossing) for the artificial
+   stress; 1 for pairs out of the crack zone
 ------------------------------------------------------------------------- */
 
-void PairSPHSolid::cracked_force_pair(int i, int j, double rsq, double delx, double dely,
-                                      double delz, double **f, void *tally_context)
+void PairSPHSolid::crack_weights(int i, bool cracked_i, const int *js, int n, double *share_i,
+                                 double *share_j, double *share_stabilised) const
 {
-  const double *damage = atom->damage;
-  const double *rho = atom->rho;
-  const int *type = atom->type;
-  double **v = atom->v;
-  const double del[3] = {delx, dely, delz};    // x_i - x_j
-  const double to_j[3] = {-delx, -dely, -delz};
-  const double crossing = pair_crossing(i, j, to_j);
-  const double share_i = 1.0 - MAX(crack_cut[j], crossing);
-  const double share_j = 1.0 - MAX(crack_cut[i], crossing);
-  const double stabilised = 1.0 - max3(crack_cut[i], crack_cut[j], crossing);
-
-  const double r = sqrt(rsq);
-  double w, gw;
-  kernel.evaluate(r, w, gw);
-  double pi_ab = 0.0, fn = 0.0;
-  if (viscosity_flag) {
-    const double vdotx =
-        (v[i][0] - v[j][0]) * delx + (v[i][1] - v[j][1]) * dely + (v[i][2] - v[j][2]) * delz;
-    pi_ab = artificial_viscosity(vdotx, rsq, smoothing_length(), viscosity_h_sq_eps,
-                                 mean_sound_speed[type[i]][type[j]], rho[i] + rho[j], alpha, beta);
+  double **x = atom->x;
+  for (int k = 0; k < n; k++) {
+    const int j = js[k];
+    share_i[k] = share_j[k] = share_stabilised[k] = 1.0;
+    if (!cracked_i || !(crack_zone[j] > 0.0)) continue;
+    const double to_j[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+    const double crossing = pair_crossing(i, j, to_j);
+    share_i[k] = 1.0 - MAX(crack_cut[j], crossing);
+    share_j[k] = 1.0 - MAX(crack_cut[i], crossing);
+    share_stabilised[k] = 1.0 - max3(crack_cut[i], crack_cut[j], crossing);
   }
-  if (artificial_stress_flag)
-    fn = artificial_stress_factor(w * inv_kernel_at_spacing, stress_exponent) - stress_offset;
-  double t[3][3];
-  momentum_pair_tensor<3, 1, 1>(scratch[i], scratch[j], pi_ab, fn, share_i, share_j, stabilised, t);
-
-  const double scale = atom->rmass[i] * atom->rmass[j] * gw;
-  double fi[3];
-  for (int p = 0; p < 3; p++) fi[p] = scale * (t[p][0] * del[0] + t[p][1] * del[1] + t[p][2] * del[2]);
-  const int nlocal = atom->nlocal;
-  const int newton = force->newton_pair;
-  for (int p = 0; p < 3; p++) f[i][p] += fi[p];
-  if (newton || j < nlocal)
-    for (int p = 0; p < 3; p++) f[j][p] -= fi[p];
-  if (vflag_either && !vflag_fdotr)
-    tally_pair(tally_context, i, j, nlocal, newton, fi[0], fi[1], fi[2], delx, dely, delz);
 }
 
 /* ---------------------------------------------------------------------- */

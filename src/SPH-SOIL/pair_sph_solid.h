@@ -121,7 +121,7 @@ class PairSPHSolid : public Pair {
   double wall_shear_share(int, const FixSPHWall *) const;
   void wall_gradient_pair(int, int, double, double, double, double, double **, double *);
   void wall_force_pair(int, int, double, double, double, double, double **, void *);
-  void cracked_force_pair(int, int, double, double, double, double, double **, void *);
+  void crack_weights(int, bool, const int *, int, double *, double *, double *) const;
   void scan_cracks();
   void update_crack_cuts(int, int);
   void set_defaults();
