@@ -1072,7 +1072,7 @@ void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_contex
     const double *terms_i = tf + stride * i;
     const double mass_i = rmass[i], rho_i = rho[i];
     const int mask_i = mask[i];
-    // pairs of two atoms in the crack zone may be cracked: they take the scalar path
+    // pairs of two atoms in the crack zone may be cracked: they carry the weights of sph_crack.h
     const bool cracked_i = CRACK && zone[i] > 0.0;
     const double *speed_i = mean_sound_speed[type[i]];
     const int *jlist = firstneigh[i];
