@@ -22,7 +22,7 @@ HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 sys.path.insert(0, str(ROOT / "tools"))
 from sphsoil.lammps_output import loop_times, thermo_runs  # noqa: E402
-from sphsoil.plate import period_from_crossings, theory_period  # noqa: E402
+from sphsoil.plate import theory_period, tip_period  # noqa: E402
 
 FORMS = ("gray", "mean_free")
 
@@ -34,13 +34,7 @@ def plate(lmp, folder, resolution, form, eps):
            str(resolution), "-var", "eps", str(eps), "-var", "asform", form, "-var", "periods",
            "2.05"]
     subprocess.run(cmd, cwd=folder, check=True, env=dict(os.environ, OMP_NUM_THREADS="1"))
-    t, y = np.loadtxt(folder / "tip.dat", unpack=True)
-    # two periods (four crossings) where the run holds them, else the one period it holds
-    for crossings in (4, 3):
-        period, _ = period_from_crossings(np.r_[0.0, t[1:]], np.r_[0.0, y[1:]],
-                                          min_crossings=crossings)
-        if period is not None:
-            break
+    period, _ = tip_period(folder / "tip.dat")
     thermo = thermo_runs(folder / "log.lammps")[0]
     energy = thermo["TotEng"]
     return {"resolution": resolution, "form": form, "eps": eps,

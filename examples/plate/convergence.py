@@ -18,14 +18,13 @@ import pathlib
 import subprocess
 import sys
 
-import numpy as np
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 sys.path.insert(0, str(ROOT / "tools"))
 from sphsoil.launch import mpirun  # noqa: E402
 from sphsoil.lammps_output import loop_times  # noqa: E402
-from sphsoil.plate import period_from_crossings, theory_period  # noqa: E402
+from sphsoil.plate import theory_period, tip_period  # noqa: E402
 
 DEFAULT = {"correction": "yes", "asform": "mean_free", "clamp": "wall"}
 CASES = (
@@ -58,13 +57,7 @@ def run(case, args, folder):
     log = folder / "log.lammps"
     if not (args.reuse and log.exists() and "Total wall time" in log.read_text()):
         subprocess.run(cmd, cwd=folder, check=True, env=dict(os.environ, OMP_NUM_THREADS="1"))
-    t, y = np.loadtxt(folder / "tip.dat", unpack=True)
-    # two periods (four crossings) where the run holds them, else the one period it holds
-    for crossings in (4, 3):
-        period, _ = period_from_crossings(np.r_[0.0, t[1:]], np.r_[0.0, y[1:]],
-                                          min_crossings=crossings)
-        if period is not None:
-            break
+    period, crossings = tip_period(folder / "tip.dat")
     if period is None:
         raise RuntimeError(f"{folder}: the tip crossed zero fewer than 3 times")
     return {"period": period, "error": period / theory_period() - 1.0,

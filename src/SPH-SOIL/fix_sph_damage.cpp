@@ -123,9 +123,8 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
   // the atoms' stress means one thing in a run: both models at once are refused
   for (auto &fix : modify->get_fix_by_style("^sph/damage")) {
     if (strcmp(fix->id, id) == 0) continue;    // the fix this one replaces
-    int dim = 0;
-    auto other = static_cast<int *>(fix->extract("effective_stress", dim));
-    if (other && *other != effective_stress)
+    auto other = dynamic_cast<FixSPHDamage *>(fix);
+    if (other && other->stress_is_effective() != (effective_stress != 0))
       error->all(FLERR, "Fix sph/damage {}: fix sph/damage {} runs the other model; one run "
                  "takes one damage model", id, fix->id);
   }
@@ -172,7 +171,6 @@ int FixSPHDamage::setmask()
 void *FixSPHDamage::extract(const char *name, int &dim)
 {
   dim = 0;
-  if (strcmp(name, "cut_pairs") == 0) return &cut_pairs;
   if (strcmp(name, "effective_stress") == 0) return &effective_stress;
   return nullptr;
 }

@@ -34,3 +34,15 @@ def period_from_crossings(t, y, min_crossings=5):
     n = np.arange(len(crossings))
     slope = np.polyfit(n, crossings, 1)[0]
     return 2.0 * slope, crossings
+
+
+def tip_period(tip_file):
+    """Period of a tip.dat (time, deflection) file: over two periods (four crossings) where
+    the run holds them, else over the one it holds.  Returns (period or None, crossings)."""
+    t, y = np.loadtxt(tip_file, unpack=True)
+    for crossings in (4, 3):
+        period, _ = period_from_crossings(np.r_[0.0, t[1:]], np.r_[0.0, y[1:]],
+                                          min_crossings=crossings)
+        if period is not None:
+            return period, crossings
+    return None, 0
