@@ -209,22 +209,13 @@ double FixSPHShrink::increment()
 }
 
 /* ----------------------------------------------------------------------
-   kinetic over strain energy of the group
+   kinetic over strain energy of the group; moving without strain energy
+   counts as above the control's ratio
 ------------------------------------------------------------------------- */
 
 double FixSPHShrink::energy_ratio()
 {
-  double **v = atom->v;
-  const double *rmass = atom->rmass;
-  const int *mask = atom->mask;
-  double local[2] = {0.0, 0.0}, all[2];
-  for (int i = 0; i < atom->nlocal; i++)
-    if (mask[i] & groupbit) {
-      local[0] += 0.5 * rmass[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
-      local[1] += pair->strain_energy(i);
-    }
-  MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_SUM, world);
-  return all[1] > 0.0 ? all[0] / all[1] : (all[0] > 0.0 ? 1.0 / kinetic_ratio : 0.0);
+  return pair->kinetic_over_strain_energy(groupbit, 1.0 / kinetic_ratio);
 }
 
 /* ----------------------------------------------------------------------

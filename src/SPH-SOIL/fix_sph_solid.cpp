@@ -9,7 +9,8 @@
 //   rho(n+1), sigma(n+1) from L(x(n+1), v(n+1/2))      [pre_force, before the force pass]
 //   a(n+1) from x, rho, sigma at n+1;  v(n+1) = v(n+1/2) + dt/2 a(n+1)
 // The state update runs in the order the physics needs: Jaumann-Hooke, then shrinkage
-// (fix sph/shrink), then the tensile damage check (fix sph/damage).
+// (fix sph/shrink, and the drying of fix sph/moisture), then the tensile damage check (fix
+// sph/damage).
 
 #include "fix_sph_solid.h"
 
@@ -18,6 +19,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_sph_damage.h"
+#include "fix_sph_moisture.h"
 #include "fix_sph_shrink.h"
 #include "force.h"
 #include "modify.h"
@@ -84,6 +86,10 @@ void FixSPHSolid::init()
   for (auto &fix : modify->get_fix_by_style("^sph/shrink"))
     shrinks.push_back(dynamic_cast<FixSPHShrink *>(fix));
   shrink_increments.assign(shrinks.size(), 0.0);
+  moistures.clear();
+  for (auto &fix : modify->get_fix_by_style("^sph/moisture"))
+    moistures.push_back(dynamic_cast<FixSPHMoisture *>(fix));
+  drying_increments.assign(moistures.size(), nullptr);
   damages.clear();
   for (auto &fix : modify->get_fix_by_style("^sph/damage"))
     damages.push_back(dynamic_cast<FixSPHDamage *>(fix));
@@ -203,6 +209,8 @@ void FixSPHSolid::pre_force(int /*vflag*/)
 void FixSPHSolid::advance_state()
 {
   for (std::size_t k = 0; k < shrinks.size(); k++) shrink_increments[k] = shrinks[k]->increment();
+  for (std::size_t k = 0; k < moistures.size(); k++)
+    drying_increments[k] = moistures[k]->shrinkage_increments();
   // no error may leave a thread of fix sph/solid/omp: a blow-up is reported after the loop
   int bad_density = -1, bad_stress = -1;
   advance_loop(bad_density, bad_stress);
@@ -228,6 +236,7 @@ void FixSPHSolid::advance_atoms(int from, int to, int &bad_density, int &bad_str
   const bool continuity = pair->continuity();
   const int nshrinks = shrinks.size();
   const double *increments = shrink_increments.data();
+  const int nmoistures = moistures.size();
 
   for (int i = from; i < to; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -248,6 +257,9 @@ void FixSPHSolid::advance_atoms(int from, int to, int &bad_density, int &bad_str
     for (int k = 0; k < nshrinks; k++)
       if (mask[i] & shrinks[k]->groupbit)
         add_shrinkage(shrinks[k]->modulus(type[i]), increments[k], intact, stress[i]);
+    for (int k = 0; k < nmoistures; k++)
+      if (drying_increments[k] && (mask[i] & moistures[k]->groupbit))
+        add_shrinkage(moistures[k]->modulus(type[i]), drying_increments[k][i], intact, stress[i]);
   }
 }
 

@@ -20,6 +20,7 @@ namespace LAMMPS_NS {
 
 class FixSPHDamage;
 class FixSPHShrink;
+class FixSPHMoisture;
 class PairSPHSolid;
 
 class FixSPHSolid : public Fix {
@@ -53,6 +54,8 @@ class FixSPHSolid : public Fix {
   PairSPHSolid *pair;
   std::vector<FixSPHShrink *> shrinks;
   std::vector<double> shrink_increments;    // this step's shrinkage, one per shrink fix
+  std::vector<FixSPHMoisture *> moistures;
+  std::vector<const double *> drying_increments;    // this step's, per atom; nullptr: none
   std::vector<FixSPHDamage *> damages;
   int rate_scaled_groupbits;    // atoms whose stress rate the paper's rule scales by 1 - d
 

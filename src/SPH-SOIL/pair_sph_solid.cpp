@@ -79,8 +79,8 @@ PairSPHSolid::PairSPHSolid(LAMMPS *lmp) :
     inv_kernel_at_spacing(0.0), viscosity_h_sq_eps(0.0), nmax(0),
     scratch(nullptr), volume(nullptr),
     moments_current(0), last_gradient_step(-1), crack_flag(0),
-    crack_active(0), effective_stress_flag(0), crack_field(nullptr), crack_zone(nullptr),
-    crack_cut(nullptr), comm_stage(COMM_TERMS),
+    crack_active(0), effective_stress_flag(0), crack_cut(nullptr), crack_field(nullptr),
+    crack_zone(nullptr), comm_stage(COMM_TERMS),
     wall_groupbits(0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_sph_soil);
@@ -631,7 +631,6 @@ void PairSPHSolid::update_crack_cuts(int from, int to)
 void PairSPHSolid::scan_cracks()
 {
   double **x = atom->x;
-  const double *damage = atom->damage;
   const double *rmass = atom->rmass;
   const double *rho = atom->rho;
   const int nlocal = atom->nlocal;
@@ -1040,6 +1039,23 @@ double PairSPHSolid::strain_energy(int i) const
 
 /* ---------------------------------------------------------------------- */
 
+double PairSPHSolid::kinetic_over_strain_energy(int groupbit, double moving) const
+{
+  double **v = atom->v;
+  const double *rmass = atom->rmass;
+  const int *mask = atom->mask;
+  double local[2] = {0.0, 0.0}, all[2];
+  for (int i = 0; i < atom->nlocal; i++)
+    if (mask[i] & groupbit) {
+      local[0] += 0.5 * rmass[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+      local[1] += strain_energy(i);
+    }
+  MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  return all[1] > 0.0 ? all[0] / all[1] : (all[0] > 0.0 ? moving : 0.0);
+}
+
+/* ---------------------------------------------------------------------- */
+
 template <int DIM, int NEWTON, int TALLY, int VISCOUS, int STABILISED, int CRACK>
 void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_context)
 {
@@ -1242,6 +1258,16 @@ void PairSPHSolid::crack_weights(int i, bool cracked_i, const int *js, int n, do
     share_j[k] = 1.0 - MAX(crack_cut[i], crossing);
     share_stabilised[k] = 1.0 - max3(crack_cut[i], crack_cut[j], crossing);
   }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairSPHSolid::intact_share(int i, int j) const
+{
+  if (!crack_active || !(crack_zone[i] > 0.0) || !(crack_zone[j] > 0.0)) return 1.0;
+  double **x = atom->x;
+  const double to_j[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+  return 1.0 - max3(crack_cut[i], crack_cut[j], pair_crossing(i, j, to_j));
 }
 
 /* ---------------------------------------------------------------------- */

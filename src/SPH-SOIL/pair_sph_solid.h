@@ -58,6 +58,12 @@ class PairSPHSolid : public Pair {
   double particle_spacing() const { return spacing; }
   double max_sound_speed() const;
   double strain_energy(int i) const;    // of local atom i, from the stress it carries
+  // kinetic over strain energy of a group (all ranks), the measure of how quasi-static a run
+  // is; a group that moves with no strain energy counts as 'moving' (returned)
+  double kinetic_over_strain_energy(int groupbit, double moving) const;
+  // share of the pair (i, j) that the cracks leave intact, symmetric, 1 for an uncut pair;
+  // valid between the gradient pass of a step and its force pass
+  double intact_share(int i, int j) const;
 
  protected:
   // settings

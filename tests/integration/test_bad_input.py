@@ -147,6 +147,53 @@ CASES = {
                                                 "fix w low sph/wall zlo -0.0005"),
                                            r"virtual particle \d+ lies on the material side of the wall plane z = -0.0005"),
     "wall missing coordinate": (dict(extra="fix w all sph/wall zlo"), r"Illegal fix sph/wall command: missing argument"),
+    # fix sph/moisture
+    "moisture without field": (dict(extra="fix dry all sph/moisture diffusivity * 1e-8 dt 1"),
+                               r"Fix sph/moisture: the water content is required \('field d_name'\)"),
+    "moisture without dt": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix dry all sph/moisture field d_w diffusivity * 1e-8"),
+                            r"Fix sph/moisture: the drying step is required \('dt T'\)"),
+    "moisture field not d_": (dict(extra="fix dry all sph/moisture field i_w diffusivity * 1e-8 dt 1"),
+                              r"Fix sph/moisture: field i_w must name a per-atom vector d_name"),
+    "moisture field missing": (dict(extra="fix dry all sph/moisture field d_none diffusivity * 1e-8 dt 1"),
+                               r"Fix sph/moisture dry: field d_none is not a per-atom vector"),
+    "moisture without diffusivity": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix dry all sph/moisture field d_w dt 1"),
+                                     r"Fix sph/moisture dry: no diffusivity for atom type 1"),
+    "moisture negative water": (dict(extra="fix water all property/atom d_w\nset group all d_w -0.1\n"
+                                           "fix dry all sph/moisture field d_w diffusivity * 1e-8 dt 1"),
+                                r"Fix sph/moisture dry: atom \d+ has a water content d_w that is negative"),
+    "moisture unstable drying step": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix dry all sph/moisture field d_w diffusivity * 1e-8 dt 1000"),
+                                      r"Fix sph/moisture dry: drying step dt 1000 exceeds the stable step"),
+    "moisture factor not increasing": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix dry all sph/moisture field d_w diffusivity * 1e-8 "
+                                                  "dt 1 diffusivity_factor 2 0.3 1 0.1 0.5"),
+                                       r"Fix sph/moisture: the water contents of diffusivity_factor must increase"),
+    "moisture factor negative": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix dry all sph/moisture field d_w diffusivity * 1e-8 "
+                                            "dt 1 diffusivity_factor 2 0.1 -1 0.3 1"),
+                                 r"Fix sph/moisture: diffusivity_factor point 1 \(0.1 -1\) must have"),
+    "moisture factor too few points": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix dry all sph/moisture field d_w diffusivity * 1e-8 "
+                                                  "dt 1 diffusivity_factor 3 0.1 1 0.3 1"),
+                                       r"Illegal fix sph/moisture diffusivity_factor command: missing argument"),
+    "moisture factor no points": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix dry all sph/moisture field d_w diffusivity * 1e-8 "
+                                             "dt 1 diffusivity_factor 0"),
+                                  r"Fix sph/moisture: diffusivity_factor needs at least one point, not 0"),
+    "moisture strength zero": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix s all property/atom d_s\nfix dry all sph/moisture field d_w "
+                                          "diffusivity * 1e-8 dt 1 strength d_s 2 0.1 8000 0.3 0"),
+                               r"Fix sph/moisture: strength point 2 \(0.3 0\) must have a finite water "
+                               r"content and a value > 0"),
+    "moisture strength field missing": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix dry all sph/moisture field d_w diffusivity * 1e-8 "
+                                                   "dt 1 strength d_s 1 0.1 8000"),
+                                        r"Fix sph/moisture dry: strength d_s is not a per-atom vector"),
+    "moisture strength is the water": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix dry all sph/moisture field d_w diffusivity * 1e-8 "
+                                                  "dt 1 strength d_w 1 0.1 8000"),
+                                       r"Fix sph/moisture: strength d_w cannot be the water content field"),
+    "moisture without fix sph/solid": (dict(fix_style="nve", extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix dry all sph/moisture "
+                                                      "field d_w diffusivity * 1e-8 dt 1 shrinkage 0.2 0.1"),
+                                                 r"(Fix sph/moisture requires fix sph/solid|a run needs fix sph/solid)"),
+    "moisture fixed group missing": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix dry all sph/moisture field d_w diffusivity * 1e-8 "
+                                                "dt 1 fixed nowhere"),
+                                     r"Fix sph/moisture: fixed group nowhere does not exist"),
+    "moisture wrong atom style": (dict(atom_style="atomic", set_lines="mass 1 1e-6",
+                                       extra="fix dry all sph/moisture field d_w diffusivity * 1e-8 dt 1"),
+                                  r"(Fix sph/moisture requires atom_style sph/solid|Pair style sph/solid requires atom_style sph/solid)"),
     # compute sph/cracks
     "cracks bin zero": (dict(extra="compute c all sph/cracks bin 0"),
                         r"Compute sph/cracks: bin width 0 must be > 0"),

@@ -249,6 +249,31 @@ STYLES = {
                 ("1.5", Real("beta_max", lo=1.0, lo_open=False)),
                 ("shear_strength", Keyword("shear_strength")),
                 ("2000", Real("shear_strength", lo=0.0))]),
+    "fix sph/moisture": dict(
+        style="sph/moisture", before=PAIR + INTEGRATE + "fix water all property/atom d_w\n"
+        "set group all d_w 0.3\nregion top block INF INF INF INF 3 INF\n", after=RUN,
+        tokens=[("fix", Fixed("command")), ("dry", Fixed("ID")), ("all", Fixed("group")),
+                ("sph/moisture", Fixed("style")),
+                ("field", Keyword("field")), ("d_w", Word("field", "d_w")),
+                ("diffusivity", Keyword("diffusivity")),
+                ("*", Types("types")), ("1e-8", Real("diffusivity", lo=0.0, lo_open=False)),
+                ("dt", Keyword("dt")), ("1e-3", Real("dt", lo=0.0)),
+                ("every", Keyword("every")), ("2", Integer("every", lo=1, lo_open=False)),
+                ("evaporation", Keyword("evaporation")), ("flux", Word("evaporation", "flux")),
+                ("1e-4", Real("evaporation flux", lo=0.0, lo_open=False)),
+                ("residual", Keyword("residual")),
+                ("0.05", Real("evaporation residual", lo=0.0, lo_open=False)),
+                ("region", Keyword("region")), ("top", Word("evaporation region", "top")),
+                ("fixed", Keyword("fixed")), ("low", Word("fixed group", "low")),
+                ("sealed", Keyword("sealed")), ("no", Boolean("sealed")),
+                ("crack_faces", Keyword("crack_faces")), ("yes", Boolean("crack_faces")),
+                ("shrinkage", Keyword("shrinkage")),
+                ("0.2", Real("shrinkage coefficient", lo=0.0)),
+                ("0.1", Real("shrinkage limit", lo=0.0, lo_open=False)),
+                ("rule", Keyword("rule")), ("eigenstrain", Word("shrinkage rule", "paper", "eigenstrain")),
+                ("control", Keyword("control")), ("kinetic", Word("control", "kinetic")),
+                ("0.01", Real("control kinetic ratio", 0.0, 1.0, True, False)),
+                ("hold", Keyword("hold")), ("5", Integer("control hold", lo=1, lo_open=False))]),
     "compute sph/cracks": dict(
         style="sph/cracks", before=PAIR + INTEGRATE, after="thermo_style custom step c_cracks[1]\n" + RUN,
         tokens=[("compute", Fixed("command")), ("cracks", Fixed("ID")), ("all", Fixed("group")),
@@ -294,7 +319,7 @@ def variants(style):
 
 
 # a wrong atom style may be caught by whichever of the package's styles comes first
-ALL_STYLES = ("sph/solid", "sph/shrink", "sph/damage", "sph/wall", "sph/cracks")
+ALL_STYLES = ("sph/solid", "sph/shrink", "sph/damage", "sph/wall", "sph/cracks", "sph/moisture")
 CASES = [(style, *v) for style in STYLES for v in variants(style)]
 
 
