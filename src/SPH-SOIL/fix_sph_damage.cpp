@@ -41,13 +41,14 @@ enum { DAMAGED = 0, DAMAGED_FRACTION, CRACKED, DISSIPATED, NVALUES };
 /* ----------------------------------------------------------------------
    fix ID group sph/damage [model softening|brittle] [law linear|exponential]
        [strength types sigma_t] [strength_field d_name] [energy types G_f]
-       [band factor] [cut yes|no] [residual keep|release]
+       [energy_field d_name] [band factor] [cut yes|no] [residual keep|release]
 ------------------------------------------------------------------------- */
 
 FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), model(Model::SOFTENING), law(SofteningLaw::LINEAR),
     band_factor(DEFAULT_BAND_FACTOR), cut_pairs(-1), effective_stress(0), keep_residual(false),
-    band_width(0.0), strength_field(nullptr), strength_index(-1), released(0.0), pair(nullptr)
+    band_width(0.0), strength_field(nullptr), strength_index(-1), energy_field(nullptr),
+    energy_index(-1), released(0.0), pair(nullptr)
 {
   if (!atom->style_match("sph/solid"))
     error->all(FLERR, "Fix sph/damage requires atom_style sph/solid");
@@ -84,6 +85,14 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
                    "of fix property/atom", arg[iarg + 1]);
       delete[] strength_field;
       strength_field = utils::strdup(arg[iarg + 1] + 2);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "energy_field") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage energy_field", error);
+      if (!utils::strmatch(arg[iarg + 1], "^d_"))
+        error->all(FLERR, "Fix sph/damage: energy_field {} must name a per-atom vector d_name "
+                   "of fix property/atom", arg[iarg + 1]);
+      delete[] energy_field;
+      energy_field = utils::strdup(arg[iarg + 1] + 2);
       iarg += 2;
     } else if (strcmp(arg[iarg], "energy") == 0) {
       if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage energy", error);
@@ -144,6 +153,7 @@ FixSPHDamage::~FixSPHDamage()
 {
   delete[] extlist;
   delete[] strength_field;
+  delete[] energy_field;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -192,43 +202,56 @@ void FixSPHDamage::init()
   band_width = band_factor * pair->particle_spacing();
   if (model == Model::SOFTENING)
     for (int t = 1; t <= atom->ntypes; t++) {
-      const double energy = energy_overrides[t] > 0.0 ? energy_overrides[t] : pair->fracture_energy(t);
-      // with a strength field the type's band gives only its modulus and fracture energy
+      // with per-atom fields the type's band gives only what the fields do not
+      double energy = energy_overrides[t] > 0.0 ? energy_overrides[t] : pair->fracture_energy(t);
+      if (!(energy > 0.0) && energy_field) energy = 1.0;
       const double strength = strengths[t] > 0.0 ? strengths[t] : (strength_field ? 1.0 : 0.0);
       if (strength > 0.0 && energy > 0.0)
         bands[t] = CrackBand(law, pair->material(t).youngs_modulus, strength, energy, band_width);
     }
-  strength_index = -1;
-  if (strength_field) {
-    int is_double = 0, cols = 0;
-    strength_index = atom->find_custom(strength_field, is_double, cols);
-    if (strength_index < 0 || !is_double || cols != 0)
-      error->all(FLERR, "Fix sph/damage {}: strength_field d_{} is not a per-atom vector of "
-                 "floating-point values (fix property/atom d_{})", id, strength_field,
-                 strength_field);
-    const double *field = atom->dvector[strength_index];
-    int bad = 0, any_bad = 0;
-    for (int i = 0; i < atom->nlocal; i++)
-      if ((atom->mask[i] & groupbit) && !(field[i] > 0.0 && std::isfinite(field[i]))) bad = 1;
-    MPI_Allreduce(&bad, &any_bad, 1, MPI_INT, MPI_MAX, world);
-    if (any_bad)
-      error->all(FLERR, "Fix sph/damage {}: strength_field d_{} holds a value that is not > 0 "
-                 "for an atom of the group", id, strength_field);
-    // the strongest particle has the shortest characteristic length: its band must hold
-    double strongest = 0.0, all_strongest = 0.0;
-    for (int i = 0; i < atom->nlocal; i++)
-      if (atom->mask[i] & groupbit) strongest = MAX(strongest, field[i]);
-    MPI_Allreduce(&strongest, &all_strongest, 1, MPI_DOUBLE, MPI_MAX, world);
-    if (model == Model::SOFTENING)
-      for (int t = 1; t <= atom->ntypes; t++)
-        if (bands[t].energy_per_volume() > 0.0 &&
-            CrackBand(law, bands[t].youngs_modulus(), all_strongest,
-                      bands[t].energy_per_volume() * band_width, band_width).snaps_back())
-          error->all(FLERR, "Fix sph/damage {}: the crack band of the strongest particle "
-                     "(strength {:.4g} in d_{}) would snap back: raise G_f or refine the "
-                     "particles", id, all_strongest, strength_field);
-  }
+  if (energy_field && model != Model::SOFTENING)
+    error->all(FLERR, "Fix sph/damage {}: energy_field belongs to model softening (the paper's "
+               "rule has no fracture energy)", id);
+  strength_index = strength_field ? find_positive_field("strength_field", strength_field) : -1;
+  energy_index = energy_field ? find_positive_field("energy_field", energy_field) : -1;
   check_types_present();
+}
+
+/* ----------------------------------------------------------------------
+   index of the per-atom vector d_name, whose values for the group must be
+   > 0 and finite
+------------------------------------------------------------------------- */
+
+int FixSPHDamage::find_positive_field(const char *keyword, const char *name)
+{
+  int is_double = 0, cols = 0;
+  const int index = atom->find_custom(name, is_double, cols);
+  if (index < 0 || !is_double || cols != 0)
+    error->all(FLERR, "Fix sph/damage {}: {} d_{} is not a per-atom vector of floating-point "
+               "values (fix property/atom d_{})", id, keyword, name, name);
+  const double *field = atom->dvector[index];
+  int bad = 0, any_bad = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((atom->mask[i] & groupbit) && !(field[i] > 0.0 && std::isfinite(field[i]))) bad = 1;
+  MPI_Allreduce(&bad, &any_bad, 1, MPI_INT, MPI_MAX, world);
+  if (any_bad)
+    error->all(FLERR, "Fix sph/damage {}: {} d_{} holds a value that is not > 0 for an atom "
+               "of the group", id, keyword, name);
+  return index;
+}
+
+/* ----------------------------------------------------------------------
+   the crack band of local atom i: its type's, or with per-atom fields one
+   of its own strength and fracture energy
+------------------------------------------------------------------------- */
+
+CrackBand FixSPHDamage::band_of(int i) const
+{
+  const CrackBand &typed = bands[atom->type[i]];
+  if (strength_index < 0 && energy_index < 0) return typed;
+  const double energy = energy_index >= 0 ? atom->dvector[energy_index][i]
+                                          : typed.energy_per_volume() * band_width;
+  return CrackBand(law, typed.youngs_modulus(), strength_of(i), energy, band_width);
 }
 
 /* ----------------------------------------------------------------------
@@ -260,10 +283,10 @@ void FixSPHDamage::check_types_present()
                  t);
     if (model != Model::SOFTENING) continue;
     const double energy = energy_overrides[t] > 0.0 ? energy_overrides[t] : pair->fracture_energy(t);
-    if (!(energy > 0.0))
+    if (!(energy > 0.0) && !energy_field)
       error->all(FLERR, "Fix sph/damage {}: no fracture energy for atom type {}: give it in "
-                 "pair_coeff (G_f after sigma_t), with 'energy {} <value>', or use 'model "
-                 "brittle' for the paper's rule", id, t, t);
+                 "pair_coeff (G_f after sigma_t), with 'energy {} <value>', an energy_field, "
+                 "or use 'model brittle' for the paper's rule", id, t, t);
     // the faces of a crack must not part (leave each other's kernel) before it has taken
     // G_f: its opening at failure, about 2 G_f / sigma_t, must stay below the spacing
     const double opening = strengths[t] > 0.0 ? 2.0 * energy / strengths[t] : 0.0;
@@ -272,7 +295,7 @@ void FixSPHDamage::check_types_present()
                      "sigma_t) before it carries no stress, more than the particle spacing "
                      "{:.3g}: its faces part early and it takes less than G_f (doc/fracture.md)",
                      id, t, opening, pair->particle_spacing());
-    if (!strength_field && bands[t].snaps_back()) {
+    if (!strength_field && !energy_field && bands[t].snaps_back()) {
       const double lch = CrackBand::characteristic_length(pair->material(t).youngs_modulus,
                                                           strengths[t], energy);
       error->all(FLERR, "Fix sph/damage {}: the crack band of atom type {} would snap back: its "
@@ -280,6 +303,19 @@ void FixSPHDamage::check_types_present()
                  "{:.4g}; refine the particles or raise G_f", id, t, band_width, band_factor,
                  2.0 * lch);
     }
+  }
+  // with per-atom fields every particle's own band must hold
+  if (model == Model::SOFTENING && (strength_field || energy_field)) {
+    tagint snapping = 0, any_snapping = 0;
+    for (int i = 0; i < atom->nlocal; i++)
+      if ((atom->mask[i] & groupbit) && band_of(i).snaps_back())
+        snapping = MAX(snapping, atom->tag[i]);
+    MPI_Allreduce(&snapping, &any_snapping, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+    if (any_snapping)
+      error->all(FLERR, "Fix sph/damage {}: the crack band of atom {} (its strength and "
+                 "fracture energy from the per-atom fields) would snap back: its width l_c = "
+                 "{:.4g} must be below 2 l_ch = 2 E G_f / sigma_t^2; raise G_f or refine the "
+                 "particles", id, any_snapping, band_width);
   }
 }
 
@@ -305,15 +341,10 @@ template <int DIM> void FixSPHDamage::soften_atoms(int from, int to, int integra
   const int *mask = atom->mask;
   for (int i = from; i < to; i++) {
     if (!(mask[i] & groupbit) || !(mask[i] & integrated)) continue;
-    if (strength_index < 0) {
+    if (strength_index < 0 && energy_index < 0)
       damage[i] = soften<DIM>(bands[type[i]], stress[i], damage[i]);
-    } else {
-      // a band of the atom's own strength, with the type's fracture energy
-      const CrackBand &typed = bands[type[i]];
-      const CrackBand own(law, typed.youngs_modulus(), strength_of(i),
-                          typed.energy_per_volume() * band_width, band_width);
-      damage[i] = soften<DIM>(own, stress[i], damage[i]);
-    }
+    else
+      damage[i] = soften<DIM>(band_of(i), stress[i], damage[i]);
   }
 }
 
@@ -368,10 +399,7 @@ void FixSPHDamage::count(double *totals)
     if (damage[i] > 0.0) local[DAMAGED] += 1.0;
     if (damage[i] >= CRACKED_DAMAGE) local[CRACKED] += 1.0;
     if (model == Model::SOFTENING && damage[i] > 0.0) {
-      const CrackBand &typed = bands[atom->type[i]];
-      const CrackBand band = strength_index < 0 ? typed
-          : CrackBand(law, typed.youngs_modulus(), strength_of(i),
-                      typed.energy_per_volume() * band_width, band_width);
+      const CrackBand band = band_of(i);
       local[DISSIPATED] +=
           atom->rmass[i] / atom->rho[i] * band.dissipated(band.history(damage[i]));
     }

@@ -59,11 +59,15 @@ class FixSPHDamage : public Fix {
   double band_width;
   char *strength_field;                   // d_name of a per-atom strength, or nullptr
   int strength_index;                     // its index among atom->dvector
+  char *energy_field;                     // d_name of a per-atom fracture energy, or nullptr
+  int energy_index;
   double released;                        // energy the paper's rule took away, this rank
   class PairSPHSolid *pair;
 
   void parse_per_type(const char *, const char *, const char *, std::vector<double> &);
   void check_types_present();
+  int find_positive_field(const char *keyword, const char *name);
+  SPHSoil::CrackBand band_of(int) const;
   template <int DIM> void soften_atoms(int, int, int);
   void fail_atoms(int, int, int);
   void count(double *);

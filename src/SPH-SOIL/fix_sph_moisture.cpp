@@ -71,14 +71,15 @@ MoistureTable parse_table(const char *keyword, int &iarg, int narg, char **arg, 
 /* ----------------------------------------------------------------------
    fix ID group sph/moisture field d_name diffusivity types D [diffusivity ...] dt T
        [every N] [diffusivity_factor N w f ...]
-       [evaporation flux E [residual w_r] [region ID]]
+       [evaporation flux E [residual w_r] [region ID] | evaporation transfer k w_air [region ID]]
        [fixed group] [sealed yes|no] [crack_faces yes|no]
-       [shrinkage beta w_sl [rule paper|eigenstrain]] [strength d_name N w s ...]
+       [shrinkage beta w_sl [rule paper|eigenstrain]] [property d_name N w v ...]
        [control kinetic R [hold N]]
 ------------------------------------------------------------------------- */
 
 FixSPHMoisture::FixSPHMoisture(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), drying_step(0.0), evaporation_flux(0.0), residual_water(0.0), region(nullptr),
+    Fix(lmp, narg, arg), drying_step(0.0), evaporation_flux(0.0), transfer_coefficient(0.0),
+    residual_water(0.0), region(nullptr),
     fixed_groupbit(0), sealed(true), crack_faces(true), shrinkage_coefficient(0.0),
     shrinkage_limit(0.0), rule(ShrinkageRule::PAPER), kinetic_ratio(0.0),
     max_hold_updates(DEFAULT_MAX_HOLD_UPDATES), drying_time(0.0), evaporated(0.0),
@@ -124,14 +125,29 @@ FixSPHMoisture::FixSPHMoisture(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (strcmp(arg[iarg], "evaporation") == 0) {
       if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix sph/moisture evaporation", error);
-      if (strcmp(arg[iarg + 1], "flux") != 0)
-        error->all(FLERR, "Fix sph/moisture: evaporation {} must be 'flux'", arg[iarg + 1]);
-      evaporation_flux = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      if (!(evaporation_flux >= 0.0) || !std::isfinite(evaporation_flux))
-        error->all(FLERR, "Fix sph/moisture: evaporation flux {} must be >= 0", arg[iarg + 2]);
-      iarg += 3;
+      if (strcmp(arg[iarg + 1], "flux") == 0) {
+        evaporation_flux = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+        if (!(evaporation_flux >= 0.0) || !std::isfinite(evaporation_flux))
+          error->all(FLERR, "Fix sph/moisture: evaporation flux {} must be >= 0", arg[iarg + 2]);
+        iarg += 3;
+      } else if (strcmp(arg[iarg + 1], "transfer") == 0) {
+        if (iarg + 4 > narg)
+          utils::missing_cmd_args(FLERR, "fix sph/moisture evaporation transfer", error);
+        transfer_coefficient = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+        if (!(transfer_coefficient > 0.0) || !std::isfinite(transfer_coefficient))
+          error->all(FLERR, "Fix sph/moisture: evaporation transfer coefficient {} must be > 0",
+                     arg[iarg + 2]);
+        residual_water = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
+        if (!(residual_water >= 0.0) || !std::isfinite(residual_water))
+          error->all(FLERR, "Fix sph/moisture: evaporation transfer air water content {} must "
+                     "be >= 0", arg[iarg + 3]);
+        iarg += 4;
+      } else {
+        error->all(FLERR, "Fix sph/moisture: evaporation {} must be 'flux' or 'transfer'",
+                   arg[iarg + 1]);
+      }
       while (iarg < narg) {
-        if (strcmp(arg[iarg], "residual") == 0) {
+        if (strcmp(arg[iarg], "residual") == 0 && transfer_coefficient == 0.0) {
           if (iarg + 2 > narg)
             utils::missing_cmd_args(FLERR, "fix sph/moisture evaporation residual", error);
           residual_water = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -184,14 +200,17 @@ FixSPHMoisture::FixSPHMoisture(LAMMPS *lmp, int narg, char **arg) :
                      arg[iarg + 1]);
         iarg += 2;
       }
-    } else if (strcmp(arg[iarg], "strength") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/moisture strength", error);
+    } else if (strcmp(arg[iarg], "property") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/moisture property", error);
       if (!utils::strmatch(arg[iarg + 1], "^d_"))
-        error->all(FLERR, "Fix sph/moisture: strength {} must name a per-atom vector d_name of "
+        error->all(FLERR, "Fix sph/moisture: property {} must name a per-atom vector d_name of "
                    "fix property/atom", arg[iarg + 1]);
-      strength_name = arg[iarg + 1] + 2;
+      const std::string name = arg[iarg + 1] + 2;
+      for (const auto &other : properties)
+        if (other.name == name)
+          error->all(FLERR, "Fix sph/moisture: property d_{} is given twice", name);
       iarg += 1;
-      strength_table = parse_table("strength", iarg, narg, arg, true, lmp);
+      properties.push_back({name, parse_table("property", iarg, narg, arg, true, lmp), -1});
     } else if (strcmp(arg[iarg], "control") == 0) {
       if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix sph/moisture control", error);
       if (strcmp(arg[iarg + 1], "kinetic") != 0)
@@ -216,9 +235,10 @@ FixSPHMoisture::FixSPHMoisture(LAMMPS *lmp, int narg, char **arg) :
     error->all(FLERR, "Fix sph/moisture: the water content is required ('field d_name')");
   if (drying_step == 0.0)
     error->all(FLERR, "Fix sph/moisture: the drying step is required ('dt T')");
-  if (field == strength_name)
-    error->all(FLERR, "Fix sph/moisture: strength d_{} cannot be the water content field",
-               strength_name);
+  for (const auto &property : properties)
+    if (property.name == field)
+      error->all(FLERR, "Fix sph/moisture: property d_{} cannot be the water content field",
+                 field);
 
   restart_global = 1;
   scalar_flag = 1;
@@ -252,12 +272,12 @@ void FixSPHMoisture::init()
   if (field_index < 0 || !is_double || cols != 0)
     error->all(FLERR, "Fix sph/moisture {}: field d_{} is not a per-atom vector of "
                "floating-point values (fix property/atom d_{})", id, field, field);
-  if (!strength_name.empty()) {
-    const int index = atom->find_custom(strength_name.c_str(), is_double, cols);
-    if (index < 0 || !is_double || cols != 0)
-      error->all(FLERR, "Fix sph/moisture {}: strength d_{} is not a per-atom vector of "
-                 "floating-point values (fix property/atom d_{})", id, strength_name,
-                 strength_name);
+  for (auto &property : properties) {
+    property.index = atom->find_custom(property.name.c_str(), is_double, cols);
+    if (property.index < 0 || !is_double || cols != 0)
+      error->all(FLERR, "Fix sph/moisture {}: property d_{} is not a per-atom vector of "
+                 "floating-point values (fix property/atom d_{})", id, property.name,
+                 property.name);
   }
 
   // every type of the group needs its diffusivity
@@ -348,7 +368,7 @@ void FixSPHMoisture::setup(int /*vflag*/)
   if (comm->me == 0)
     utils::logmesg(lmp, "Fix sph/moisture {}: drying step {:.6g} every {} steps (stable {:.6g}), "
                    "free surface {:.6g}\n", id, drying_step, nevery, stable_step, surface_area);
-  update_strength();
+  update_properties();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -373,7 +393,7 @@ const double *FixSPHMoisture::shrinkage_increments()
         dry();
         drying_time += drying_step;
         shrank_this_step = shrinkage_coefficient > 0.0;
-        update_strength();
+        update_properties();
       }
     }
   }
@@ -424,14 +444,16 @@ void FixSPHMoisture::dry()
       if (rsq >= cutsq) continue;
       const double grad_over_r = kernel.gradient_over_r(std::sqrt(rsq));
       const double volume_j = rmass[j] / rho[j];
-      const double intact = crack_faces ? pair->intact_share(i, j) : 1.0;
-      if (!(intact > 0.0)) continue;
-      const double g = intact * volume_j * grad_over_r;
+      // a pair across a crack sees empty space, so the crack's faces dry, and passes no
+      // water; a cracked particle is still soil: it dries through its own faces and
+      // exchanges water with the soil on its side of the crack
+      const double passing = crack_faces ? pair->crossing_share(i, j) : 1.0;
+      const double g = passing * volume_j * grad_over_r;
       colour[0] += g * dx;
       colour[1] += g * dy;
       colour[2] += g * dz;
       if (!soil) continue;    // no water through the base
-      const double c = intact * diffusion_coefficient(volume_i, volume_j, rho[i], rho[j],
+      const double c = passing * diffusion_coefficient(volume_i, volume_j, rho[i], rho[j],
           laplacian_factor * harmonic_mean(diffusivity_i, diffusivity(type[j], w[j])),
           grad_over_r, rsq, eta_sq);
       flow += c * (w[i] - w[j]);
@@ -460,9 +482,12 @@ void FixSPHMoisture::dry()
       continue;
     }
     double updated = w[i] - drying_step * outflow[i] / rmass[i];
-    if (evaporation_flux > 0.0 && (!region || region->match(x[i][0], x[i][1], x[i][2]))) {
-      const double lost = evaporated_water(evaporation_flux, area[i], drying_step, rmass[i],
-                                           updated, residual_water);
+    if ((evaporation_flux > 0.0 || transfer_coefficient > 0.0) &&
+        (!region || region->match(x[i][0], x[i][1], x[i][2]))) {
+      const double flux = surface_flux(evaporation_flux, transfer_coefficient, updated,
+                                       residual_water);
+      const double lost = evaporated_water(flux, area[i], drying_step, rmass[i], updated,
+                                           residual_water);
       // a particle dried to the residual stays there exactly
       updated = lost < rmass[i] * (updated - residual_water) ? updated - lost / rmass[i]
                                                             : residual_water;
@@ -494,14 +519,14 @@ void FixSPHMoisture::check_stable_step()
 
 /* ---------------------------------------------------------------------- */
 
-void FixSPHMoisture::update_strength()
+void FixSPHMoisture::update_properties()
 {
-  if (strength_name.empty()) return;
-  int is_double, cols;
-  double *strength = atom->dvector[atom->find_custom(strength_name.c_str(), is_double, cols)];
   const double *w = water();
-  for (int i = 0; i < atom->nlocal; i++)
-    if (atom->mask[i] & groupbit) strength[i] = strength_table(w[i]);
+  for (const auto &property : properties) {
+    double *values = atom->dvector[property.index];
+    for (int i = 0; i < atom->nlocal; i++)
+      if (atom->mask[i] & groupbit) values[i] = property.table(w[i]);
+  }
 }
 
 /* ---------------------------------------------------------------------- */

@@ -51,7 +51,8 @@ class FixSPHMoisture : public Fix {
   SPHSoil::MoistureTable diffusivity_factor;    // f(w), D = D_type f(w); empty: 1
   double drying_step;                   // drying time per update
   double evaporation_flux;              // mass per unit area and time
-  double residual_water;                // evaporation stops at this water content
+  double transfer_coefficient;          // flux per unit of w above the air's; 0: flux
+  double residual_water;                // evaporation stops at this water content (air's)
   std::string region_id;                // evaporation only inside; empty: everywhere
   class Region *region;
   int fixed_groupbit;                   // water content held (a reservoir)
@@ -60,8 +61,13 @@ class FixSPHMoisture : public Fix {
   double shrinkage_coefficient;         // beta: strain per unit of water lost; 0: none
   double shrinkage_limit;
   SPHSoil::ShrinkageRule rule;
-  std::string strength_name;            // sigma_t(w) written into d_name; empty: none
-  SPHSoil::MoistureTable strength_table;
+  // per-atom vectors that follow the water content (sigma_t(w), G_f(w) for fix sph/damage)
+  struct Property {
+    std::string name;
+    SPHSoil::MoistureTable table;
+    int index;    // among atom->dvector, set in init()
+  };
+  std::vector<Property> properties;
   double kinetic_ratio;                 // drying holds while KE > ratio SE; 0: never
   int max_hold_updates;                 // at most so many held updates in a row
 
@@ -90,7 +96,7 @@ class FixSPHMoisture : public Fix {
   double *water() const;
   double diffusivity(int type, double w) const;
   void dry();
-  void update_strength();
+  void update_properties();
   void check_water(const char *when);
   void check_stable_step();
 };

@@ -1262,12 +1262,12 @@ void PairSPHSolid::crack_weights(int i, bool cracked_i, const int *js, int n, do
 
 /* ---------------------------------------------------------------------- */
 
-double PairSPHSolid::intact_share(int i, int j) const
+double PairSPHSolid::crossing_share(int i, int j) const
 {
   if (!crack_active || !(crack_zone[i] > 0.0) || !(crack_zone[j] > 0.0)) return 1.0;
   double **x = atom->x;
   const double to_j[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
-  return 1.0 - max3(crack_cut[i], crack_cut[j], pair_crossing(i, j, to_j));
+  return 1.0 - pair_crossing(i, j, to_j);
 }
 
 /* ---------------------------------------------------------------------- */

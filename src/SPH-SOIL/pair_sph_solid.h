@@ -61,9 +61,10 @@ class PairSPHSolid : public Pair {
   // kinetic over strain energy of a group (all ranks), the measure of how quasi-static a run
   // is; a group that moves with no strain energy counts as 'moving' (returned)
   double kinetic_over_strain_energy(int groupbit, double moving) const;
-  // share of the pair (i, j) that the cracks leave intact, symmetric, 1 for an uncut pair;
-  // valid between the gradient pass of a step and its force pass
-  double intact_share(int i, int j) const;
+  // share of the pair (i, j) that the crack it crosses leaves (1: it crosses none), without
+  // the cuts of its two particles; symmetric; valid between the gradient pass of a step and
+  // its force pass
+  double crossing_share(int i, int j) const;
 
  protected:
   // settings

@@ -87,6 +87,15 @@ namespace SPHSoil {
     return beta * (above_old - above_new);
   }
 
+  // Evaporation through a unit of free surface (mass per unit time): a constant flux, or,
+  // with a transfer coefficient k, k (w - w_air), which falls as the surface dries towards
+  // the water content w_air in equilibrium with the air's humidity.
+  inline double surface_flux(double constant_flux, double transfer, double w, double w_air)
+  {
+    if (!(transfer > 0.0)) return constant_flux;
+    return w > w_air ? transfer * (w - w_air) : 0.0;
+  }
+
   // Water evaporated from a particle over dt: the flux (mass per unit area and time) over its
   // free-surface area, but never below the residual water content (air-dry).
   inline double evaporated_water(double flux, double area, double dt, double particle_mass,

@@ -175,16 +175,29 @@ CASES = {
     "moisture factor no points": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix dry all sph/moisture field d_w diffusivity * 1e-8 "
                                              "dt 1 diffusivity_factor 0"),
                                   r"Fix sph/moisture: diffusivity_factor needs at least one point, not 0"),
-    "moisture strength zero": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix s all property/atom d_s\nfix dry all sph/moisture field d_w "
-                                          "diffusivity * 1e-8 dt 1 strength d_s 2 0.1 8000 0.3 0"),
-                               r"Fix sph/moisture: strength point 2 \(0.3 0\) must have a finite water "
+    "moisture property zero": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix s all property/atom d_s\nfix dry all sph/moisture field d_w "
+                                          "diffusivity * 1e-8 dt 1 property d_s 2 0.1 8000 0.3 0"),
+                               r"Fix sph/moisture: property point 2 \(0.3 0\) must have a finite water "
                                r"content and a value > 0"),
-    "moisture strength field missing": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix dry all sph/moisture field d_w diffusivity * 1e-8 "
-                                                   "dt 1 strength d_s 1 0.1 8000"),
-                                        r"Fix sph/moisture dry: strength d_s is not a per-atom vector"),
-    "moisture strength is the water": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix dry all sph/moisture field d_w diffusivity * 1e-8 "
-                                                  "dt 1 strength d_w 1 0.1 8000"),
-                                       r"Fix sph/moisture: strength d_w cannot be the water content field"),
+    "moisture property field missing": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix dry all sph/moisture field d_w diffusivity * 1e-8 "
+                                                   "dt 1 property d_s 1 0.1 8000"),
+                                        r"Fix sph/moisture dry: property d_s is not a per-atom vector"),
+    "moisture property is the water": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix dry all sph/moisture field d_w diffusivity * 1e-8 "
+                                                  "dt 1 property d_w 1 0.1 8000"),
+                                       r"Fix sph/moisture: property d_w cannot be the water content field"),
+    "moisture property twice": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix s all property/atom d_s\nfix dry all sph/moisture field d_w "
+                                           "diffusivity * 1e-8 dt 1 property d_s 1 0.1 8000 property d_s 1 0.1 9000"),
+                                r"Fix sph/moisture: property d_s is given twice"),
+    "damage energy field with the brittle rule": (dict(extra="fix g all property/atom d_g\nset group all d_g 0.5\n"
+                                                         "fix dmg all sph/damage model brittle strength 1 4000 "
+                                                         "energy_field d_g"),
+                                                  r"Fix sph/damage dmg: energy_field belongs to model softening"),
+    "damage energy field not positive": (dict(extra="fix g all property/atom d_g\n"
+                                                    "fix dmg all sph/damage strength 1 4000 energy_field d_g"),
+                                         r"Fix sph/damage dmg: energy_field d_g holds a value that is not > 0"),
+    "damage energy field that snaps back": (dict(extra="fix g all property/atom d_g\nset group all d_g 1e-6\n"
+                                                       "fix dmg all sph/damage strength 1 4000 energy_field d_g"),
+                                            r"Fix sph/damage dmg: the crack band of atom \d+ .* would snap back"),
     "moisture without fix sph/solid": (dict(fix_style="nve", extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix dry all sph/moisture "
                                                       "field d_w diffusivity * 1e-8 dt 1 shrinkage 0.2 0.1"),
                                                  r"(Fix sph/moisture requires fix sph/solid|a run needs fix sph/solid)"),

@@ -3,6 +3,7 @@
 - Diffusion in a column held at a surface water content against the analytic series.
 - Water conserved to round-off with no evaporation; the mass evaporated through flat faces and
   through the faces of a pre-cut crack equal to the imposed flux times their area.
+- Uniform drying loads the soil as the uniform shrinkage of fix sph/shrink does.
 - A free strip dried from its top curls with Timoshenko's curvature for its shrinkage profile.
 - Restarts continue bitwise; 1, 2 and 3 ranks agree.
 """
@@ -12,7 +13,8 @@ import math
 import numpy as np
 import pytest
 
-from sphsoil.lammps_output import thermo_runs
+from conftest import EXAMPLES
+from sphsoil.lammps_output import dump_frames, thermo_runs
 
 COLUMN = """
 units           si
@@ -147,6 +149,29 @@ def test_evaporation_through_a_flat_face(lmp_run):
     assert water[0] - water[-1] == pytest.approx(evaporated[-1], rel=1e-9)
 
 
+def test_evaporation_by_transfer_to_the_air(lmp_run):
+    """evaporation transfer k w_air: the flux k (w - w_air) through the flat top of a layer
+    at w = 0.3, and with a large k a surface held near w_air and never below it."""
+    k, w_air = 1e-4, 0.05
+    script = SLAB.format(height="6e-3", cut="", evaporation=f"evaporation transfer {k} {w_air}")
+    script = script.replace("variable        profile atom 0.1+0.2*z/6e-3",
+                            "variable        profile atom 0.3")
+    script = script.replace("thermo          50\nrun             200",
+                            "thermo          1\nrun             1\n"
+                            "fix fast soil sph/moisture field d_w diffusivity * 1e-8 "
+                            f"dt 10 evaporation transfer 1e-1 {w_air}\nunfix dry\n"
+                            "variable w atom d_w\ncompute w soil reduce min v_w\n"
+                            "thermo_style custom step f_fast f_fast[2] f_fast[3] c_w\n"
+                            "thermo 100\nrun 400")
+    lmp_run.script(script)
+    first, later = thermo_runs(lmp_run.workdir / "log.lammps")[-2:]
+    area = 8e-3 * 6e-3
+    assert first["f_dry[3]"][-1] == pytest.approx(k * (0.3 - w_air) * area * 10.0, rel=1e-12)
+    # a large k holds the surface near w_air, which diffusion from below keeps it above
+    assert np.all(later["c_w"] >= w_air)
+    assert later["c_w"][-1] < w_air + 1e-3
+
+
 def test_evaporation_through_the_faces_of_a_pre_cut_crack(lmp_run):
     # a slot 3 mm wide (wider than the kernel's 2.6 mm reach) cut through the layer and the
     # base: its two faces of 6 x 6 mm dry.  The layer's top is closed by a sealing lid of a
@@ -164,6 +189,124 @@ def test_evaporation_through_the_faces_of_a_pre_cut_crack(lmp_run):
     faces = 2 * 6e-3 * 6e-3
     assert surface[0] == pytest.approx(faces, rel=0.01)
     assert evaporated[-1] == pytest.approx(2e-5 * faces * time[-1], rel=0.01)
+
+
+PULLED = """
+units           si
+dimension       2
+atom_style      sph/solid
+atom_modify     map array
+comm_modify     vel yes
+boundary        s p p
+lattice         sq 1e-3 origin 0.5 0.5 0.0
+region          box block 0 30 0 8 -0.5 0.5
+create_box      2 box
+create_atoms    1 box
+region          weak block 0.015 0.016 EDGE EDGE EDGE EDGE units box
+set             region weak type 2
+set             group all mass 1.33e-3
+set             group all sph/rho 1330
+region          left block EDGE 0.003 EDGE EDGE EDGE EDGE units box
+region          right block 0.027 EDGE EDGE EDGE EDGE EDGE units box
+region          gauge block 0.009 0.021 EDGE EDGE EDGE EDGE units box
+group           left region left
+group           right region right
+group           gauge region gauge
+pair_style      sph/solid 1e-3
+neighbor        3e-4 bin
+pair_coeff      * * file mining_waste.sphsoil mining_waste
+fix             integrate all sph/solid
+fix             damage gauge sph/damage energy * 0.1 strength 2 3900.0
+fix             water all property/atom d_w
+set             group all d_w 0.3
+fix             dry all sph/moisture field d_w diffusivity * 1e-9 dt 1 every 100
+variable        u atom (2*x-0.03)/0.024
+variable        vx atom 1e-3*ternary(abs(v_u)>1,v_u/abs(v_u),v_u)
+velocity        all set v_vx 0 0
+fix             gl left setforce 0.0 NULL NULL
+fix             gr right setforce 0.0 NULL NULL
+velocity        left set -1e-3 0 0 units box
+velocity        right set 1e-3 0 0 units box
+timestep        $(0.9*f_integrate)
+thermo_style    custom step f_dry[4]
+thermo          2000
+run             14000
+"""
+
+
+def test_faces_of_a_crack_that_the_damage_opens_dry(lmp_run):
+    """A 2D strip 8 mm high, periodic across, pulled apart until a crack band has cut it at
+    its weak section: the two faces (8 mm each) join the free surface, the two ends."""
+    lmp_run.script(PULLED)
+    surface = thermo_runs(lmp_run.workdir / "log.lammps")[-1]["f_dry[4]"]
+    assert surface[0] == pytest.approx(2 * 8e-3, rel=1e-9)
+    assert np.allclose(surface[2:], 4 * 8e-3, rtol=0.06, atol=0.0), surface
+
+
+def test_energy_field_is_the_typed_fracture_energy(lmp_run):
+    """fix sph/damage energy_field: a per-atom G_f equal everywhere to the type's gives the
+    same crack, bit for bit."""
+    dump = "\nwrite_dump all custom {name} id x y c_d modify sort id format float %.17g\n"
+    typed = PULLED.replace("run             14000", "compute d all property/atom damage\n"
+                           "run             6000" + dump.format(name="typed.dump"))
+    lmp_run.script(typed, name="in.typed")
+    field = typed.replace("fix             damage gauge sph/damage energy * 0.1 strength 2 3900.0",
+                          "fix             g gauge property/atom d_g\nset group gauge d_g 0.1\n"
+                          "fix             damage gauge sph/damage energy_field d_g strength 2 3900.0")
+    lmp_run.script(field.replace("typed.dump", "field.dump"), name="in.field")
+    a, b = (read_dump(lmp_run.workdir / n) for n in ("typed.dump", "field.dump"))
+    assert a[:, 3].max() > 0.9            # the crack has formed
+    assert np.array_equal(a, b)
+
+
+UNIFORM = """
+units           si
+dimension       2
+atom_style      sph/solid
+atom_modify     map array
+comm_modify     vel yes
+boundary        p s p
+lattice         sq 1e-3 origin 0.5 0.5 0.0
+region          box block 0 20e-3 0 2e-3 -0.5 0.5 units box
+create_box      1 box
+create_atoms    1 box
+set             group all mass 1.33e-3
+set             group all sph/rho 1330
+pair_style      sph/solid 1e-3
+neighbor        3e-4 nsq
+pair_coeff      * * file mining_waste.sphsoil mining_waste
+fix             water all property/atom d_w
+set             group all d_w 0.3
+fix             integrate all sph/solid
+{load}
+compute         stress all property/atom sxx syy szz
+compute         mean all reduce ave c_stress[1] c_stress[3]
+timestep        1e-6
+thermo_style    custom step c_mean[1] c_mean[2] {water}
+thermo_modify   format float %.17g
+thermo          500
+run             2000
+"""
+
+
+def test_uniform_drying_is_the_uniform_shrinkage(lmp_run):
+    """A sheet two particles thick, periodic along its length, dries through both faces
+    alike: every particle loses the same water, so fix sph/moisture must load it as fix
+    sph/shrink does with the same shrinkage (the paper's rule), to round-off at the end and
+    within the small difference of their rates (the drying slows as the faces contract)."""
+    lmp_run.script(UNIFORM.format(load="fix dry all sph/moisture field d_w diffusivity * 1e-8 "
+                                       "dt 1 evaporation flux 1e-4 shrinkage 0.2 0.1",
+                                  water="f_dry[5]"), name="in.moisture")
+    drying = thermo_runs(lmp_run.workdir / "log.lammps")[-1]
+    strain = 0.2 * (0.3 - drying["f_dry[5]"][-1])
+    assert strain > 0.02
+    lmp_run.script(UNIFORM.format(load=f"fix dry all sph/shrink ramp steps 2000 strain {strain!r}",
+                                  water="f_dry"), name="in.shrink")
+    ramp = thermo_runs(lmp_run.workdir / "log.lammps")[-1]
+    assert ramp["f_dry"][-1] == pytest.approx(strain, rel=1e-12)
+    for column in ("c_mean[1]", "c_mean[2]"):
+        assert drying[column][-1] == pytest.approx(ramp[column][-1], rel=1e-5)
+        assert np.allclose(drying[column][1:], ramp[column][1:], rtol=0.01)
 
 
 STRIP = """
@@ -218,6 +361,42 @@ def test_strip_dried_from_its_top_curls_as_timoshenko(lmp_run, rule, free_strain
     measured = 2 * fit[0]
     assert predicted > 0.3          # the profile is steep enough to measure
     assert measured == pytest.approx(predicted, rel=0.05)
+
+
+def test_the_drying_mould_cracks_from_the_top_down(lmp_run):
+    """The drying example (h = 8 mm, dx = 1 mm) after 0.6 h, when the first cracks have
+    formed: under the uniform ramp the restrained bottom row fails first (doc/desiccation.md);
+    dried from its surface, the layer cracks from the top, and the bottom row holds."""
+    lmp_run(EXAMPLES / "drying" / "in.drying2d", variables={"hours": 0.6})
+    _, _, atoms = list(dump_frames(lmp_run.workdir / "soil.dump"))[-1]
+    y0, damage, water = atoms["c_props[5]"], atoms["c_props[1]"], atoms["d_w"]
+    cracked = damage > 0.5
+    assert cracked.sum() > 50
+    assert np.mean(y0[cracked] > 0.004) > 0.7
+    bottom, top = y0 < 1e-3, y0 > 7e-3
+    assert np.mean(cracked[bottom]) < 0.05
+    assert water[top].mean() < water[bottom].mean() - 0.01
+
+
+def test_properties_follow_the_water_content(lmp_run):
+    """property d_name: sigma_t(w) and G_f(w) written after every update from their tables,
+    read by fix sph/damage as strength_field and energy_field."""
+    extra = ("fix sigma soil property/atom d_sigma\nfix gf soil property/atom d_gf\n"
+             "set group soil d_sigma 4000\nset group soil d_gf 0.05\n"
+             "fix damage soil sph/damage strength_field d_sigma energy_field d_gf\n")
+    script = SLAB.format(height="6e-3", cut="", evaporation="evaporation flux 2e-5 "
+                         "property d_sigma 2 0.15 12000 0.25 4000 property d_gf 1 0.2 0.08")
+    script = script.replace("fix             dry soil", extra + "fix             dry soil")
+    script = script.replace("run             200", "run             200\n"
+                            "write_dump soil custom props.dump id d_w d_sigma d_gf "
+                            "modify format float %.17g")
+    lmp_run.script(script)
+    d = read_dump(lmp_run.workdir / "props.dump")
+    w, sigma, gf = d[:, 1], d[:, 2], d[:, 3]
+    assert np.sum((w > 0.15) & (w < 0.25)) > 100     # most of them between the points
+    expected = np.interp(w, [0.15, 0.25], [12000.0, 4000.0])
+    assert np.allclose(sigma, expected, rtol=1e-12, atol=0.0)
+    assert np.all(gf == 0.08)
 
 
 RESTART = SLAB.replace("run             200\n", "{runs}")

@@ -148,6 +148,16 @@ class Fixed:
 
 # --- the styles -------------------------------------------------------------------------
 
+# fix sph/moisture's two forms share their setup and their first tokens
+MOISTURE_SETUP = (PAIR + INTEGRATE + "fix water all property/atom d_w\nset group all d_w 0.3\n"
+                  "region top block INF INF INF INF 3 INF\n")
+MOISTURE_TOKENS = [("fix", Fixed("command")), ("dry", Fixed("ID")), ("all", Fixed("group")),
+                   ("sph/moisture", Fixed("style")),
+                   ("field", Keyword("field")), ("d_w", Word("field", "d_w")),
+                   ("diffusivity", Keyword("diffusivity")),
+                   ("*", Types("types")), ("1e-8", Real("diffusivity", lo=0.0, lo_open=False)),
+                   ("dt", Keyword("dt")), ("1e-3", Real("dt", lo=0.0))]
+
 # each entry: style name, the context before and after the command, its annotated tokens,
 # and the command word that introduces it
 STYLES = {
@@ -237,6 +247,16 @@ STYLES = {
                 ("model", Keyword("model")), ("brittle", Word("model", "softening", "brittle")),
                 ("strength_field", Keyword("strength_field")),
                 ("d_s", Word("strength field", "d_s"))]),
+    "fix sph/damage energy_field": dict(
+        style="sph/damage", before=PAIR + INTEGRATE + "fix prop all property/atom d_g\n"
+        "set group all d_g 0.5\n", after=RUN,
+        tokens=[("fix", Fixed("command")), ("dmg", Fixed("ID")), ("all", Fixed("group")),
+                ("sph/damage", Fixed("style")),
+                ("model", Keyword("model")), ("softening", Word("model", "softening")),
+                ("strength", Keyword("strength")),
+                ("*", Types("types")), ("4000", Real("strength", lo=0.0)),
+                ("energy_field", Keyword("energy_field")),
+                ("d_g", Word("energy field", "d_g"))]),
     "fix sph/wall": dict(
         style="sph/wall", before=PAIR + "fix integrate material sph/solid\n", after=RUN,
         tokens=[("fix", Fixed("command")), ("base", Fixed("ID")), ("low", Fixed("group")),
@@ -250,14 +270,8 @@ STYLES = {
                 ("shear_strength", Keyword("shear_strength")),
                 ("2000", Real("shear_strength", lo=0.0))]),
     "fix sph/moisture": dict(
-        style="sph/moisture", before=PAIR + INTEGRATE + "fix water all property/atom d_w\n"
-        "set group all d_w 0.3\nregion top block INF INF INF INF 3 INF\n", after=RUN,
-        tokens=[("fix", Fixed("command")), ("dry", Fixed("ID")), ("all", Fixed("group")),
-                ("sph/moisture", Fixed("style")),
-                ("field", Keyword("field")), ("d_w", Word("field", "d_w")),
-                ("diffusivity", Keyword("diffusivity")),
-                ("*", Types("types")), ("1e-8", Real("diffusivity", lo=0.0, lo_open=False)),
-                ("dt", Keyword("dt")), ("1e-3", Real("dt", lo=0.0)),
+        style="sph/moisture", before=MOISTURE_SETUP, after=RUN,
+        tokens=MOISTURE_TOKENS + [
                 ("every", Keyword("every")), ("2", Integer("every", lo=1, lo_open=False)),
                 ("evaporation", Keyword("evaporation")), ("flux", Word("evaporation", "flux")),
                 ("1e-4", Real("evaporation flux", lo=0.0, lo_open=False)),
@@ -274,6 +288,14 @@ STYLES = {
                 ("control", Keyword("control")), ("kinetic", Word("control", "kinetic")),
                 ("0.01", Real("control kinetic ratio", 0.0, 1.0, True, False)),
                 ("hold", Keyword("hold")), ("5", Integer("control hold", lo=1, lo_open=False))]),
+    "fix sph/moisture transfer": dict(
+        style="sph/moisture", before=MOISTURE_SETUP, after=RUN,
+        tokens=MOISTURE_TOKENS + [
+                ("evaporation", Keyword("evaporation")),
+                ("transfer", Word("evaporation", "flux", "transfer")),
+                ("1e-4", Real("evaporation transfer coefficient", lo=0.0)),
+                ("0.05", Real("evaporation transfer air water content", lo=0.0, lo_open=False)),
+                ("region", Keyword("region")), ("top", Word("evaporation region", "top"))]),
     "compute sph/cracks": dict(
         style="sph/cracks", before=PAIR + INTEGRATE, after="thermo_style custom step c_cracks[1]\n" + RUN,
         tokens=[("compute", Fixed("command")), ("cracks", Fixed("ID")), ("all", Fixed("group")),

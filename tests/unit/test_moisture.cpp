@@ -112,6 +112,14 @@ TEST(Moisture, EvaporationTakesTheFluxButStopsAtTheResidual)
   EXPECT_EQ(evaporated_water(1e-4, 0.0, 10.0, 1e-6, 0.3, 0.05), 0.0);
 }
 
+TEST(Moisture, SurfaceFluxIsConstantOrFollowsTheAirsWaterContent)
+{
+  EXPECT_DOUBLE_EQ(surface_flux(3.5e-5, 0.0, 0.3, 0.05), 3.5e-5);
+  EXPECT_DOUBLE_EQ(surface_flux(0.0, 1e-4, 0.3, 0.05), 1e-4 * 0.25);
+  EXPECT_EQ(surface_flux(0.0, 1e-4, 0.05, 0.05), 0.0);
+  EXPECT_EQ(surface_flux(0.0, 1e-4, 0.02, 0.05), 0.0);    // no condensation
+}
+
 TEST(Moisture, TableInterpolatesAndHoldsItsEnds)
 {
   const MoistureTable table({0.1, 0.2, 0.3}, {8000.0, 6000.0, 4000.0});
