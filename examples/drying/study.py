@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Thickness study of the drying mould, driven through LAMMPS's Python module: runs the 2D
-section of in.drying2d at h = 4, 8, 12 mm (one LAMMPS instance per process), then writes a
+section of in.drying at h = 4, 8, 12 mm (one LAMMPS instance per process), then writes a
 table (time and water content at first crack, cracks against time, curl) and a plot of each
 into doc/.
 
@@ -44,7 +44,7 @@ def run_case(job):
         cmdargs += ["-var", name, str(value)]
     start = time.time()
     lmp = lammps.lammps(cmdargs=cmdargs)
-    lmp.file(str(HERE / "in.drying2d"))
+    lmp.file(str(HERE / "in.drying"))
     lmp.close()
     record = np.loadtxt(out / "drying.dat", ndmin=2)
     return h, {c: record[:, k] for k, c in enumerate(COLUMNS)}, time.time() - start

@@ -367,7 +367,7 @@ def test_the_drying_mould_cracks_from_the_top_down(lmp_run):
     """The drying example (h = 8 mm, dx = 1 mm) after 0.6 h, when the first cracks have
     formed: under the uniform ramp the restrained bottom row fails first (doc/desiccation.md);
     dried from its surface, the layer cracks from the top, and the bottom row holds."""
-    lmp_run(EXAMPLES / "drying" / "in.drying2d", variables={"hours": 0.6})
+    lmp_run(EXAMPLES / "drying" / "in.drying", variables={"hours": 0.6})
     _, _, atoms = list(dump_frames(lmp_run.workdir / "soil.dump"))[-1]
     y0, damage, water = atoms["c_props[5]"], atoms["c_props[1]"], atoms["d_w"]
     cracked = damage > 0.5
