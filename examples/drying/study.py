@@ -24,7 +24,8 @@ HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 sys.path.insert(0, str(ROOT / "build" / "python"))
 sys.path.insert(0, str(ROOT / "tools"))
-from sphsoil.lammps_output import loop_times  # noqa: E402
+from sphsoil.lammps_output import dump_frames, loop_times  # noqa: E402
+from sphsoil.pictures import drying_pictures  # noqa: E402
 
 COLUMNS = ("hours mean_w top_w top_shrinkage cracks through_cracks mean_gap gap_spread "
            "debonded_length tip_uplift cracked_fraction held_share").split()
@@ -38,7 +39,7 @@ def run_case(job):
     out.mkdir(parents=True, exist_ok=True)
     os.environ.setdefault("LAMMPS_POTENTIALS", str(ROOT / "potentials"))
     variables = {"h": h, "dx": args.dx, "every": args.every, "hours": args.hours,
-                 "D": args.diffusivity, "flux": args.flux, "out": out, "dumps": "no"}
+                 "D": args.diffusivity, "flux": args.flux, "out": out, "dumps": "yes"}
     cmdargs = ["-log", str(out / "log.lammps"), "-screen", "none", "-nocite"]
     for name, value in variables.items():
         cmdargs += ["-var", name, str(value)]
@@ -62,6 +63,30 @@ def before_the_base_lets_go(record, debonded=0.02):
     let_go = np.nonzero(record["debonded_length"] > debonded)[0]
     k = let_go[0] if len(let_go) else len(record["hours"]) - 1
     return record["hours"][k], int(record["cracks"][k]), record["mean_gap"][k]
+
+
+def section_pictures(h, out, record, picture):
+    """Damage and water content at 3 h, 6 h and the end, from the run's dump."""
+    dump = out / "soil.dump"
+    if not dump.exists():
+        return False
+    frames = list(dump_frames(dump))
+    chosen = [frames[1], frames[2], frames[-1]]
+    # drying.dat has one row every 20 drying steps of the record's 'every' steps
+    steps_per_row = record_steps(out)
+    hours = [record["hours"][min(len(record["hours"]) - 1, round(f[0] / steps_per_row))]
+             for f in chosen]
+    drying_pictures(chosen, 2, picture, hours, title=f"h = {h * 1e3:g} mm")
+    return True
+
+
+def record_steps(out):
+    """Steps between the rows of drying.dat: the print fix's period in the log."""
+    for line in (out / "log.lammps").read_text().splitlines():
+        words = line.split()
+        if line.startswith("fix             record all print") and words[4].isdigit():
+            return int(words[4])
+    raise RuntimeError(f"no record fix in {out / 'log.lammps'}")
 
 
 def write_report(results, args, doc):
@@ -106,6 +131,12 @@ def write_report(results, args, doc):
                      f"{record['debonded_length'][-1] * 1e3:.0f} | "
                      f"{record['tip_uplift'][-1] * 1e3:.3f} | {seconds:.0f} |")
     lines += ["", f"![cracks against drying time](images/{picture.name})", ""]
+    for h, record, _ in results:
+        section = images / f"drying_section_h{h * 1e3:g}mm_{tag}.png"
+        if section_pictures(h, pathlib.Path(args.out).resolve() / f"h{h * 1e3:g}mm", record,
+                            section):
+            lines += [f"![damage and water content, h = {h * 1e3:g} mm](images/{section.name})",
+                      ""]
     (doc / f"drying_study_{tag}.md").write_text("\n".join(lines))
     print("\n".join(lines))
 

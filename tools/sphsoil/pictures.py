@@ -40,3 +40,36 @@ def layer_pictures(frames, dim, output, title=""):
     fig.tight_layout()
     fig.savefig(output, dpi=110)
     plt.close(fig)
+
+
+def drying_pictures(frames, dim, output, hours, title=""):
+    """Frames of a drying layer (examples/drying/in.drying dumps): one row per frame, damage
+    and water content side by side, on the section in 2D (x and up) and on the top surface in
+    3D (x-y, the particles of the top row by reference position, c_props[5])."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(len(frames), 2, figsize=(13, 0.9 * len(frames) + 0.5),
+                             squeeze=False)
+    for row, ((_, _, d), when) in enumerate(zip(frames, hours)):
+        if dim == 3:
+            shown = d["c_props[5]"] >= d["c_props[5]"].max() - 1e-9
+            across = d["y"][shown]
+        else:
+            shown = np.ones(len(d["x"]), dtype=bool)
+            across = d["y"]
+        for col, (field, label, cmap, top) in enumerate(
+                [("c_props[1]", "damage", "coolwarm", 1.0), ("d_w", "water content", "viridis", None)]):
+            ax = axes[row][col]
+            values = d[field][shown]
+            ax.scatter(1e3 * d["x"][shown], 1e3 * across, c=values, s=3, cmap=cmap, vmin=0,
+                       vmax=top if top else max(values.max(), 1e-12))
+            ax.set_title(f"{label}, {when:.1f} h" + (" (top surface)" if dim == 3 else ""),
+                         fontsize=8)
+            ax.set_aspect("equal")
+            ax.tick_params(labelsize=7)
+    fig.suptitle(f"{title} (mm)", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(output, dpi=110)
+    plt.close(fig)
