@@ -5,7 +5,7 @@
   through the faces of a pre-cut crack equal to the imposed flux times their area.
 - Uniform drying loads the soil as the uniform shrinkage of fix sph/shrink does.
 - A free strip dried from its top curls with Timoshenko's curvature for its shrinkage profile.
-- Restarts continue bitwise; 1, 2 and 3 ranks agree.
+- Restarts continue bitwise, data files hold the water content; 1, 2 and 3 ranks agree.
 """
 
 import math
@@ -435,6 +435,45 @@ run 100
     lmp_run.script(second, name="in.second")
     assert np.array_equal(dump_values(lmp_run.workdir / "whole.dump"),
                           dump_values(lmp_run.workdir / "continued.dump"))
+
+
+def test_data_file_round_trip(lmp_run):
+    """write_data holds the water content (fix property/atom's section, named after its ID);
+    read_data ... fix water NULL water gives it back bit for bit."""
+    header = """units si
+dimension 2
+atom_style sph/solid
+atom_modify map array
+comm_modify vel yes
+boundary p s p
+"""
+    lmp_run.script(header + """lattice sq 1e-3 origin 0.5 0.5 0.0
+region box block 0 8e-3 0 6e-3 -0.5 0.5 units box
+create_box 1 box
+create_atoms 1 box
+set group all mass 1.33e-3
+set group all sph/rho 1330
+pair_style sph/solid 1e-3
+neighbor 3e-4 bin
+pair_coeff * * file mining_waste.sphsoil mining_waste
+fix water all property/atom d_w
+variable profile atom 0.1+0.2*y/6e-3
+set group all d_w v_profile
+fix integrate all sph/solid
+fix dry all sph/moisture field d_w diffusivity * 1e-8 dt 10 evaporation flux 2e-5
+timestep 1e-6
+run 50
+write_data dried.data
+write_dump all custom before.dump id d_w modify sort id format float %.17g
+clear
+""" + header + """pair_style sph/solid 1e-3
+fix water all property/atom d_w
+read_data dried.data fix water NULL water
+write_dump all custom after.dump id d_w modify sort id format float %.17g
+""")
+    before, after = (read_dump(lmp_run.workdir / n) for n in ("before.dump", "after.dump"))
+    assert before[:, 1].max() - before[:, 1].min() > 0.02    # a profile, not a constant
+    assert np.array_equal(before, after)
 
 
 @pytest.mark.parametrize("nprocs", [2, 3])
