@@ -25,6 +25,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <string>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -78,21 +79,17 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
       if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage strength", error);
       parse_per_type("strength", arg[iarg + 1], arg[iarg + 2], strength_overrides);
       iarg += 3;
-    } else if (strcmp(arg[iarg], "strength_field") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage strength_field", error);
+    } else if (strcmp(arg[iarg], "strength_field") == 0 ||
+               strcmp(arg[iarg], "energy_field") == 0) {
+      const bool strength = strcmp(arg[iarg], "strength_field") == 0;
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, std::string("fix sph/damage ") + arg[iarg], error);
       if (!utils::strmatch(arg[iarg + 1], "^d_"))
-        error->all(FLERR, "Fix sph/damage: strength_field {} must name a per-atom vector d_name "
-                   "of fix property/atom", arg[iarg + 1]);
-      delete[] strength_field;
-      strength_field = utils::strdup(arg[iarg + 1] + 2);
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "energy_field") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage energy_field", error);
-      if (!utils::strmatch(arg[iarg + 1], "^d_"))
-        error->all(FLERR, "Fix sph/damage: energy_field {} must name a per-atom vector d_name "
-                   "of fix property/atom", arg[iarg + 1]);
-      delete[] energy_field;
-      energy_field = utils::strdup(arg[iarg + 1] + 2);
+        error->all(FLERR, "Fix sph/damage: {} {} must name a per-atom vector d_name of fix "
+                   "property/atom", arg[iarg], arg[iarg + 1]);
+      char *&name = strength ? strength_field : energy_field;
+      delete[] name;
+      name = utils::strdup(arg[iarg + 1] + 2);
       iarg += 2;
     } else if (strcmp(arg[iarg], "energy") == 0) {
       if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage energy", error);

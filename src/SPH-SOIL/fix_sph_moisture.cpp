@@ -193,9 +193,7 @@ FixSPHMoisture::FixSPHMoisture(LAMMPS *lmp, int narg, char **arg) :
       iarg += 3;
       if (iarg < narg && strcmp(arg[iarg], "rule") == 0) {
         if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/moisture shrinkage rule", error);
-        if (strcmp(arg[iarg + 1], "paper") == 0) rule = ShrinkageRule::PAPER;
-        else if (strcmp(arg[iarg + 1], "eigenstrain") == 0) rule = ShrinkageRule::EIGENSTRAIN;
-        else
+        if (!shrinkage_rule_named(arg[iarg + 1], rule))
           error->all(FLERR, "Fix sph/moisture: shrinkage rule {} must be 'paper' or 'eigenstrain'",
                      arg[iarg + 1]);
         iarg += 2;
@@ -360,10 +358,7 @@ void FixSPHMoisture::setup(int /*vflag*/)
 {
   drying_step_done = update->ntimestep;
   shrank_this_step = false;
-  const double saved = drying_step;
-  drying_step = 0.0;    // measure only
-  dry();
-  drying_step = saved;
+  dry(false);
   check_stable_step();
   if (comm->me == 0)
     utils::logmesg(lmp, "Fix sph/moisture {}: drying step {:.6g} every {} steps (stable {:.6g}), "
@@ -390,7 +385,7 @@ const double *FixSPHMoisture::shrinkage_increments()
       } else {
         holding_for = 0;
         done_updates += 1.0;
-        dry();
+        dry(true);
         drying_time += drying_step;
         shrank_this_step = shrinkage_coefficient > 0.0;
         update_properties();
@@ -402,10 +397,11 @@ const double *FixSPHMoisture::shrinkage_increments()
 
 /* ----------------------------------------------------------------------
    one drying step: diffusion between pairs, evaporation through the free
-   surface, and the shrinkage increments of the change
+   surface, and the shrinkage increments of the change; without advance only
+   the free surface and the stable step
 ------------------------------------------------------------------------- */
 
-void FixSPHMoisture::dry()
+void FixSPHMoisture::dry(bool advance)
 {
   comm->forward_comm(this);
 
@@ -422,6 +418,14 @@ void FixSPHMoisture::dry()
   new_water.assign(nlocal, 0.0);
   outflow.assign(nlocal, 0.0);
   area.assign(nlocal, 0.0);
+  // each pair reads its two particles' volume and D(w): once per particle, ghosts included
+  const int nall = nlocal + atom->nghost;
+  volumes.resize(nall);
+  own_diffusivity.resize(nall);
+  for (int i = 0; i < nall; i++) {
+    volumes[i] = rmass[i] / rho[i];
+    own_diffusivity[i] = mask[i] & groupbit ? diffusivity(type[i], w[i]) : 0.0;
+  }
 
   double local_stable = HUGE_VAL;
   const int inum = list->inum;
@@ -429,8 +433,7 @@ void FixSPHMoisture::dry()
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     if (!(mask[i] & groupbit)) continue;
-    const double volume_i = rmass[i] / rho[i];
-    const double diffusivity_i = diffusivity(type[i], w[i]);
+    const double volume_i = volumes[i];
     double colour[3] = {0.0, 0.0, 0.0};
     double flow = 0.0, coupling = 0.0;
     const int *jlist = list->firstneigh[i];
@@ -443,7 +446,7 @@ void FixSPHMoisture::dry()
       const double rsq = dx * dx + dy * dy + dz * dz;
       if (rsq >= cutsq) continue;
       const double grad_over_r = kernel.gradient_over_r(std::sqrt(rsq));
-      const double volume_j = rmass[j] / rho[j];
+      const double volume_j = volumes[j];
       // a pair across a crack sees empty space, so the crack's faces dry, and passes no
       // water; a cracked particle is still soil: it dries through its own faces and
       // exchanges water with the soil on its side of the crack
@@ -454,7 +457,7 @@ void FixSPHMoisture::dry()
       colour[2] += g * dz;
       if (!soil) continue;    // no water through the base
       const double c = passing * diffusion_coefficient(volume_i, volume_j, rho[i], rho[j],
-          laplacian_factor * harmonic_mean(diffusivity_i, diffusivity(type[j], w[j])),
+          laplacian_factor * harmonic_mean(own_diffusivity[i], own_diffusivity[j]),
           grad_over_r, rsq, eta_sq);
       flow += c * (w[i] - w[j]);
       coupling += c;
@@ -471,7 +474,7 @@ void FixSPHMoisture::dry()
     if ((mask[i] & groupbit) && !(mask[i] & fixed_groupbit)) local_area += area[i];
   MPI_Allreduce(&local_area, &surface_area, 1, MPI_DOUBLE, MPI_SUM, world);
   MPI_Allreduce(&local_stable, &stable_step, 1, MPI_DOUBLE, MPI_MIN, world);
-  if (drying_step == 0.0) return;
+  if (!advance) return;
   check_stable_step();
 
   if (region) region->prematch();
@@ -611,5 +614,6 @@ void FixSPHMoisture::restart(char *buf)
 double FixSPHMoisture::memory_usage()
 {
   return (double) sizeof(double) *
-      (increments.capacity() + new_water.capacity() + outflow.capacity() + area.capacity());
+      (increments.capacity() + new_water.capacity() + outflow.capacity() + area.capacity() +
+       volumes.capacity() + own_diffusivity.capacity());
 }

@@ -82,6 +82,7 @@ class FixSPHMoisture : public Fix {
   bigint drying_step_done;              // step whose drying was last done
   bool shrank_this_step;
   std::vector<double> increments, new_water, outflow, area;
+  std::vector<double> volumes, own_diffusivity;    // local and ghost atoms
   double surface_area, stable_step;     // all ranks, at the last update
 
   int field_index;
@@ -95,7 +96,7 @@ class FixSPHMoisture : public Fix {
 
   double *water() const;
   double diffusivity(int type, double w) const;
-  void dry();
+  void dry(bool advance);
   void update_properties();
   void check_water(const char *when);
   void check_stable_step();

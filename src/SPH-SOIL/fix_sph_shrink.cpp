@@ -71,9 +71,7 @@ FixSPHShrink::FixSPHShrink(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (strcmp(arg[iarg], "rule") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/shrink rule", error);
-      if (strcmp(arg[iarg + 1], "paper") == 0) rule = ShrinkageRule::PAPER;
-      else if (strcmp(arg[iarg + 1], "eigenstrain") == 0) rule = ShrinkageRule::EIGENSTRAIN;
-      else
+      if (!shrinkage_rule_named(arg[iarg + 1], rule))
         error->all(FLERR, "Fix sph/shrink: rule {} must be 'paper' or 'eigenstrain'",
                    arg[iarg + 1]);
       iarg += 2;
@@ -149,7 +147,7 @@ void FixSPHShrink::init()
       const double free = target_strain * moduli[t] / (3.0 * pair->material(t).bulk_modulus());
       utils::logmesg(lmp, "Fix sph/shrink {}: rule {}, target eps_s {}: a free body of type {} "
                      "contracts by {:.4g} ({:.3g} %){}\n", id,
-                     rule == ShrinkageRule::PAPER ? "paper" : "eigenstrain", target_strain, t,
+                     shrinkage_rule_name(rule), target_strain, t,
                      free, 100.0 * free,
                      rule == ShrinkageRule::PAPER ? " = (1 - 2 nu) eps_s" : "");
     }

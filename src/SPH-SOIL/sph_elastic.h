@@ -12,6 +12,7 @@
 #include "sph_tensor.h"
 
 #include <cmath>
+#include <cstring>
 
 namespace LAMMPS_NS {
 namespace SPHSoil {
@@ -96,6 +97,20 @@ namespace SPHSoil {
   // isotropic tensile stress increment: modulus * d(eps_s) on the diagonal, where the
   // modulus is E in the paper's rule and 3K for an eigenstrain -d(eps_s) I.
   enum class ShrinkageRule { PAPER, EIGENSTRAIN };
+
+  // the rule an input names ('paper' or 'eigenstrain'); false for any other name
+  inline bool shrinkage_rule_named(const char *name, ShrinkageRule &rule)
+  {
+    if (std::strcmp(name, "paper") == 0) rule = ShrinkageRule::PAPER;
+    else if (std::strcmp(name, "eigenstrain") == 0) rule = ShrinkageRule::EIGENSTRAIN;
+    else return false;
+    return true;
+  }
+
+  inline const char *shrinkage_rule_name(ShrinkageRule rule)
+  {
+    return rule == ShrinkageRule::PAPER ? "paper" : "eigenstrain";
+  }
 
   inline double shrinkage_modulus(ShrinkageRule rule, const ElasticMaterial &m)
   {

@@ -16,13 +16,15 @@ import pytest
 from conftest import EXAMPLES
 from sphsoil.lammps_output import dump_frames, thermo_runs
 
-COLUMN = """
-units           si
+# the commands every 2D test input starts with
+SETUP_2D = """units           si
 dimension       2
 atom_style      sph/solid
 atom_modify     map array
 comm_modify     vel yes
-boundary        p s p
+"""
+
+COLUMN = SETUP_2D + """boundary        p s p
 lattice         sq {dx} origin 0.5 0.5 0.0
 region          box block 0 {width} 0 {top} -0.5 0.5 units box
 create_box      1 box
@@ -55,7 +57,9 @@ def series(z, t, length, diffusivity, w0, ws, terms=400):
 
 
 def read_dump(path):
-    return np.loadtxt(path, skiprows=9)
+    """The last frame of a text dump, its columns side by side."""
+    _, _, columns = list(dump_frames(path))[-1]
+    return np.column_stack(list(columns.values()))
 
 
 def column_error(lmp_run, dx, boundary_offset):
@@ -191,13 +195,7 @@ def test_evaporation_through_the_faces_of_a_pre_cut_crack(lmp_run):
     assert evaporated[-1] == pytest.approx(2e-5 * faces * time[-1], rel=0.01)
 
 
-PULLED = """
-units           si
-dimension       2
-atom_style      sph/solid
-atom_modify     map array
-comm_modify     vel yes
-boundary        s p p
+PULLED = SETUP_2D + """boundary        s p p
 lattice         sq 1e-3 origin 0.5 0.5 0.0
 region          box block 0 30 0 8 -0.5 0.5
 create_box      2 box
@@ -259,13 +257,7 @@ def test_energy_field_is_the_typed_fracture_energy(lmp_run):
     assert np.array_equal(a, b)
 
 
-UNIFORM = """
-units           si
-dimension       2
-atom_style      sph/solid
-atom_modify     map array
-comm_modify     vel yes
-boundary        p s p
+UNIFORM = SETUP_2D + """boundary        p s p
 lattice         sq 1e-3 origin 0.5 0.5 0.0
 region          box block 0 20e-3 0 2e-3 -0.5 0.5 units box
 create_box      1 box
@@ -309,13 +301,7 @@ def test_uniform_drying_is_the_uniform_shrinkage(lmp_run):
         assert np.allclose(drying[column][1:], ramp[column][1:], rtol=0.01)
 
 
-STRIP = """
-units           si
-dimension       2
-atom_style      sph/solid
-atom_modify     map array
-comm_modify     vel yes
-boundary        s s p
+STRIP = SETUP_2D + """boundary        s s p
 lattice         sq {dx} origin 0.5 0.5 0.0
 region          box block 0 0.04 0 0.004 -0.5 0.5 units box
 create_box      1 box
@@ -440,13 +426,7 @@ run 100
 def test_data_file_round_trip(lmp_run):
     """write_data holds the water content (fix property/atom's section, named after its ID);
     read_data ... fix water NULL water gives it back bit for bit."""
-    header = """units si
-dimension 2
-atom_style sph/solid
-atom_modify map array
-comm_modify vel yes
-boundary p s p
-"""
+    header = SETUP_2D + "boundary p s p\n"
     lmp_run.script(header + """lattice sq 1e-3 origin 0.5 0.5 0.0
 region box block 0 8e-3 0 6e-3 -0.5 0.5 units box
 create_box 1 box

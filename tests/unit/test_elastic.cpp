@@ -180,3 +180,16 @@ TEST(Shrinkage, PaperAndEigenstrainRules)
   add_shrinkage(4.0e6, 1e-4, 0.0, damaged);
   EXPECT_DOUBLE_EQ(damaged[XX], 1.0);
 }
+
+TEST(Shrinkage, RulesAreNamedAsTheInputsNameThem)
+{
+  using LAMMPS_NS::SPHSoil::ShrinkageRule;
+  ShrinkageRule rule = ShrinkageRule::PAPER;
+  EXPECT_TRUE(LAMMPS_NS::SPHSoil::shrinkage_rule_named("eigenstrain", rule));
+  EXPECT_EQ(rule, ShrinkageRule::EIGENSTRAIN);
+  EXPECT_TRUE(LAMMPS_NS::SPHSoil::shrinkage_rule_named("paper", rule));
+  EXPECT_EQ(rule, ShrinkageRule::PAPER);
+  EXPECT_FALSE(LAMMPS_NS::SPHSoil::shrinkage_rule_named("moisture", rule));
+  EXPECT_EQ(rule, ShrinkageRule::PAPER);
+  EXPECT_STREQ(LAMMPS_NS::SPHSoil::shrinkage_rule_name(ShrinkageRule::EIGENSTRAIN), "eigenstrain");
+}
