@@ -6,8 +6,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 include(GoogleTest)
 
 file(GLOB SPH_SOIL_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
-add_executable(sph_soil_unit_tests ${SPH_SOIL_UNIT_TESTS})
-# the physics core uses LAMMPS's header-only math helpers (math_const.h, math_special.h)
+# the physics core uses LAMMPS's math helpers: header-only ones (math_const.h,
+# math_special.h) and the Jacobi eigen-decomposition of math_eigen.cpp
+add_executable(sph_soil_unit_tests ${SPH_SOIL_UNIT_TESTS} ${LAMMPS_SOURCE_DIR}/src/math_eigen.cpp)
 target_include_directories(sph_soil_unit_tests PRIVATE ${SPH_SOIL_PKG_DIR} ${LAMMPS_SOURCE_DIR}/src
   ${CMAKE_CURRENT_SOURCE_DIR}/unit)
 target_link_libraries(sph_soil_unit_tests PRIVATE GTest::gtest_main Eigen3::Eigen)

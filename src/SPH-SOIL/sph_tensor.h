@@ -9,6 +9,8 @@
 #ifndef LMP_SPH_SOIL_TENSOR_H
 #define LMP_SPH_SOIL_TENSOR_H
 
+#include "math_eigen.h"
+
 #include <cmath>
 
 namespace LAMMPS_NS {
@@ -49,75 +51,16 @@ namespace SPHSoil {
     return bx < by ? (bx < bz ? bx : bz) : (by < bz ? by : bz);
   }
 
-  // Principal decomposition s = V diag(lambda) V^T by cyclic Jacobi rotations.
-  // lambda is sorted in descending order; column i of V (V[k][i]) is the unit eigenvector
-  // of lambda[i].  Jacobi keeps full relative accuracy for zero, repeated and nearly
-  // repeated eigenvalues, where closed-form cubic solutions lose digits.
+  // Principal decomposition s = V diag(lambda) V^T by LAMMPS's Jacobi rotations
+  // (math_eigen.h), which keep full relative accuracy for zero, repeated and nearly
+  // repeated eigenvalues, where closed-form cubic solutions lose digits.  lambda is sorted
+  // in descending order; column i of V (V[k][i]) is the unit eigenvector of lambda[i].
   inline void eigen_decompose(const double s[6], double lambda[3], double V[3][3])
   {
     double a[3][3];
     to_matrix(s, a);
-    for (int i = 0; i < 3; i++)
-      for (int j = 0; j < 3; j++) V[i][j] = (i == j) ? 1.0 : 0.0;
-
-    constexpr int max_sweeps = 50;
-    constexpr int pairs[3][3] = {{0, 1, 2}, {0, 2, 1}, {1, 2, 0}};    // p, q, remaining r
-    for (int sweep = 0; sweep < max_sweeps; sweep++) {
-      if (a[0][1] == 0.0 && a[0][2] == 0.0 && a[1][2] == 0.0) break;
-      for (const auto &pqr : pairs) {
-        const int p = pqr[0], q = pqr[1], r = pqr[2];
-        const double apq = a[p][q];
-        if (apq == 0.0) continue;
-        // an off-diagonal term below the rounding of both diagonal terms is dropped
-        const double g = 100.0 * std::fabs(apq);
-        if (sweep > 3 && std::fabs(a[p][p]) + g == std::fabs(a[p][p]) &&
-            std::fabs(a[q][q]) + g == std::fabs(a[q][q])) {
-          a[p][q] = a[q][p] = 0.0;
-          continue;
-        }
-        const double diff = a[q][q] - a[p][p];
-        double t;
-        if (std::fabs(diff) + g == std::fabs(diff)) {
-          t = apq / diff;
-        } else {
-          const double theta = 0.5 * diff / apq;
-          t = 1.0 / (std::fabs(theta) + std::sqrt(1.0 + theta * theta));
-          if (theta < 0.0) t = -t;
-        }
-        const double c = 1.0 / std::sqrt(1.0 + t * t);
-        const double sn = t * c;
-        const double tau = sn / (1.0 + c);
-        a[p][p] -= t * apq;
-        a[q][q] += t * apq;
-        a[p][q] = a[q][p] = 0.0;
-        const double arp = a[r][p], arq = a[r][q];
-        a[r][p] = a[p][r] = arp - sn * (arq + arp * tau);
-        a[r][q] = a[q][r] = arq + sn * (arp - arq * tau);
-        for (int k = 0; k < 3; k++) {
-          const double vkp = V[k][p], vkq = V[k][q];
-          V[k][p] = vkp - sn * (vkq + vkp * tau);
-          V[k][q] = vkq + sn * (vkp - vkq * tau);
-        }
-      }
-    }
-
-    for (int i = 0; i < 3; i++) lambda[i] = a[i][i];
-    // selection sort of three, descending, carrying the eigenvectors along
-    for (int i = 0; i < 2; i++) {
-      int imax = i;
-      for (int j = i + 1; j < 3; j++)
-        if (lambda[j] > lambda[imax]) imax = j;
-      if (imax != i) {
-        const double tmp = lambda[i];
-        lambda[i] = lambda[imax];
-        lambda[imax] = tmp;
-        for (int k = 0; k < 3; k++) {
-          const double v = V[k][i];
-          V[k][i] = V[k][imax];
-          V[k][imax] = v;
-        }
-      }
-    }
+    // a symmetric 3x3 converges in a few sweeps; the result of the last one is kept if not
+    MathEigen::jacobi3(a, lambda, V, -1);
   }
 
   // s = V diag(lambda) V^T
