@@ -51,10 +51,12 @@ const char cite_sph_soil[] =
 
 // One scratch row per atom serves both passes.  First pass: velocity gradient, then the
 // moment matrix M (its inverse after the pass).  Force pass: the force terms of
-// sph_momentum.h: (sigma / rho^2) M^-1 and Gray's R.  The gradient is spent by then (fix sph/solid has advanced the stress with it)
-// and M^-1 is read out before P overwrites it.
-constexpr int GRADIENT = 0, NGRADIENT = 9, MOMENT = 9, NFIRST_PASS = 15;
-constexpr int NSCRATCH = NFIRST_PASS > NTERMS ? NFIRST_PASS : NTERMS;
+// sph_momentum.h: (sigma / rho^2) M^-1 and Gray's R.  The gradient is spent by then (fix
+// sph/solid has advanced the stress with it) and M^-1 is read out before P overwrites it.
+constexpr int GRADIENT = 0, NGRADIENT = 9, MOMENT = 9;
+static_assert(MOMENT + 6 == PairSPHSolid::NFIRST_PASS, "the first pass's row: gradient, moment");
+constexpr int NSCRATCH =
+    PairSPHSolid::NFIRST_PASS > NTERMS ? PairSPHSolid::NFIRST_PASS : NTERMS;
 // the gradient of the cut field and the largest cut among the neighbours (sph_crack.h)
 constexpr int NCRACK_FIELD = 4, CRACK_LARGEST = 3;
 constexpr int PAIR_BLOCK = 16;    // neighbours computed together in one SIMD loop
@@ -553,13 +555,8 @@ void PairSPHSolid::compute_velocity_gradient()
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   const int newton_pair = force->newton_pair;
-  const int nclear = newton_pair ? nall : nlocal;
 
   for (int i = 0; i < nall; i++) volume[i] = rmass[i] / rho[i];
-  for (int i = 0; i < nclear; i++) {
-    for (int k = 0; k < NFIRST_PASS; k++) scratch[i][k] = 0.0;
-    atom->drho[i] = 0.0;
-  }
   // the cracks of the damage the step starts from (ghosts hold it since the last force pass)
   crack_active = crack_flag && any_damage();
   if (crack_active) {
@@ -717,7 +714,28 @@ void PairSPHSolid::correct_gradients(int from, int to)
 
 void PairSPHSolid::gradient_loops()
 {
+  clear_first_pass(0, first_pass_atoms(), scratch, atom->drho);
   run_gradient_pass(0, list->inum, scratch, atom->drho);
+}
+
+/* ----------------------------------------------------------------------
+   the atoms whose first-pass sums the pass adds to: the ghosts too with
+   Newton's third law (their sums go back to their owners)
+------------------------------------------------------------------------- */
+
+int PairSPHSolid::first_pass_atoms() const
+{
+  return force->newton_pair ? atom->nlocal + atom->nghost : atom->nlocal;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHSolid::clear_first_pass(int from, int to, double **rows, double *drho)
+{
+  for (int i = from; i < to; i++) {
+    for (int k = 0; k < NFIRST_PASS; k++) rows[i][k] = 0.0;
+    drho[i] = 0.0;
+  }
 }
 
 /* ----------------------------------------------------------------------

@@ -24,6 +24,9 @@ class FixSPHWall;
 
 class PairSPHSolid : public Pair {
  public:
+  // first-pass sums per atom: the velocity gradient (9) and the moment matrix (6)
+  static constexpr int NFIRST_PASS = 15;
+
   PairSPHSolid(class LAMMPS *);
   ~PairSPHSolid() override;
 
@@ -147,6 +150,8 @@ class PairSPHSolid : public Pair {
                           double);
   virtual void tally_one(void *, int, double, double, double, double, double, double);
   void run_gradient_pass(int, int, double **, double *);
+  int first_pass_atoms() const;
+  void clear_first_pass(int, int, double **, double *);
   void run_force_pass(int, int, double **, void *);
   // CRACK: some particle is damaged and cracks cut pairs (crack_active)
   template <int DIM, int NEWTON, int CORRECT, int CRACK>

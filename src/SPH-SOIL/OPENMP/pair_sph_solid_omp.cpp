@@ -21,10 +21,6 @@
 
 using namespace LAMMPS_NS;
 
-namespace {
-constexpr int NSUMS = 15;    // first-pass values per atom: the pair's scratch row
-}
-
 /* ---------------------------------------------------------------------- */
 
 PairSPHSolidOMP::PairSPHSolidOMP(LAMMPS *lmp) :
@@ -62,7 +58,7 @@ void PairSPHSolidOMP::grow_thread_arrays(int nthreads)
   thread_rows.assign(nthreads - 1, nullptr);
   thread_drho.assign(nthreads - 1, nullptr);
   for (int t = 0; t < nthreads - 1; t++) {
-    memory->create(thread_rows[t], thread_nmax, NSUMS, "pair:thread_rows");
+    memory->create(thread_rows[t], thread_nmax, NFIRST_PASS, "pair:thread_rows");
     memory->create(thread_drho[t], thread_nmax, "pair:thread_drho");
   }
 }
@@ -73,7 +69,7 @@ void PairSPHSolidOMP::gradient_loops()
 {
   const int nthreads = comm->nthreads;
   const int inum = list->inum;
-  const int nclear = force->newton_pair ? atom->nlocal + atom->nghost : atom->nlocal;
+  const int nclear = first_pass_atoms();
   grow_thread_arrays(nthreads);
 
 #if defined(_OPENMP)
@@ -84,11 +80,8 @@ void PairSPHSolidOMP::gradient_loops()
     loop_setup_thr(ifrom, ito, tid, inum, nthreads);
     double **rows = tid == 0 ? scratch : thread_rows[tid - 1];
     double *drho = tid == 0 ? atom->drho : thread_drho[tid - 1];
-    if (tid > 0)
-      for (int i = 0; i < nclear; i++) {
-        for (int k = 0; k < NSUMS; k++) rows[i][k] = 0.0;
-        drho[i] = 0.0;
-      }
+    // every thread clears its own copy, the first thread the pair's, so all start together
+    clear_first_pass(0, nclear, rows, drho);
     run_gradient_pass(ifrom, ito, rows, drho);
 
 #if defined(_OPENMP)
@@ -99,7 +92,7 @@ void PairSPHSolidOMP::gradient_loops()
     loop_setup_thr(from, to, slice_tid, nclear, nthreads);
     for (int t = 0; t < nthreads - 1; t++)
       for (int i = from; i < to; i++) {
-        for (int k = 0; k < NSUMS; k++) scratch[i][k] += thread_rows[t][i][k];
+        for (int k = 0; k < NFIRST_PASS; k++) scratch[i][k] += thread_rows[t][i][k];
         atom->drho[i] += thread_drho[t][i];
       }
   }
@@ -190,6 +183,6 @@ double PairSPHSolidOMP::memory_usage()
 {
   double bytes = memory_usage_thr();
   bytes += PairSPHSolid::memory_usage();
-  bytes += (double) thread_rows.size() * thread_nmax * (NSUMS + 1) * sizeof(double);
+  bytes += (double) thread_rows.size() * thread_nmax * (NFIRST_PASS + 1) * sizeof(double);
   return bytes;
 }
