@@ -47,6 +47,14 @@ target_link_libraries(sph_soil_style_tests PUBLIC GTest::gmock PkgConfig::YAML l
 add_executable(test_pair_style ${SPH_SOIL_HARNESS_SOURCES}/test_pair_style.cpp)
 target_link_libraries(test_pair_style PRIVATE sph_soil_style_tests)
 
+# tests of the styles' C++ interfaces, on a LAMMPS instance of their own
+add_executable(sph_soil_api_tests ${CMAKE_CURRENT_SOURCE_DIR}/api/test_first_pass.cpp)
+target_include_directories(sph_soil_api_tests PRIVATE ${SPH_SOIL_LAMMPS_LINK}/src
+  ${SPH_SOIL_PKG_DIR} ${CMAKE_BINARY_DIR}/lammps/styles)
+target_link_libraries(sph_soil_api_tests PRIVATE GTest::gtest lammps)
+gtest_discover_tests(sph_soil_api_tests TEST_PREFIX "api."
+  PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
+
 file(GLOB SPH_SOIL_PAIR_YAML CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/harness/pair-*.yaml)
 foreach(yaml ${SPH_SOIL_PAIR_YAML})
   get_filename_component(name ${yaml} NAME_WE)

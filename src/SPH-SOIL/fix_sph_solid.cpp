@@ -211,6 +211,7 @@ void FixSPHSolid::advance_state()
   for (std::size_t k = 0; k < shrinks.size(); k++) shrink_increments[k] = shrinks[k]->increment();
   for (std::size_t k = 0; k < moistures.size(); k++)
     drying_increments[k] = moistures[k]->shrinkage_increments();
+  velocity_gradients = pair->velocity_gradients();
   // no error may leave a thread of fix sph/solid/omp: a blow-up is reported after the loop
   int bad_density = -1, bad_stress = -1;
   advance_loop(bad_density, bad_stress);
@@ -243,7 +244,7 @@ void FixSPHSolid::advance_atoms(int from, int to, int &bad_density, int &bad_str
     if (continuity) rho[i] += dtv * drho[i];
 
     const ElasticMaterial &m = pair->material(type[i]);
-    const double *g = pair->velocity_gradient(i);
+    const double *g = velocity_gradients[i];
     const double L[3][3] = {{g[0], g[1], g[2]}, {g[3], g[4], g[5]}, {g[6], g[7], g[8]}};
     // the paper's rule scales the rate by 1 - d (eq. 10); the crack band advances the
     // effective stress at the intact stiffness

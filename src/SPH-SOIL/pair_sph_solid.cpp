@@ -80,7 +80,7 @@ PairSPHSolid::PairSPHSolid(LAMMPS *lmp) :
     Pair(lmp), spacing(0.0), stress_offset(0.0), mean_sound_speed(nullptr), cutoff(0.0),
     inv_kernel_at_spacing(0.0), viscosity_h_sq_eps(0.0), nmax(0),
     scratch(nullptr), volume(nullptr),
-    moments_current(0), last_gradient_step(-1), crack_flag(0),
+    moments_current(0), scratch_holds(SCRATCH_EMPTY), last_gradient_step(-1), crack_flag(0),
     crack_active(0), effective_stress_flag(0), crack_cut(nullptr), crack_field(nullptr),
     crack_zone(nullptr), comm_stage(COMM_TERMS),
     wall_groupbits(0)
@@ -575,6 +575,20 @@ void PairSPHSolid::compute_velocity_gradient()
   if (correction_flag) correction_loops();
   last_gradient_step = update->ntimestep;
   moments_current = 1;
+  scratch_holds = SCRATCH_FIRST_PASS;
+}
+
+/* ---------------------------------------------------------------------- */
+
+const double *const *PairSPHSolid::velocity_gradients() const
+{
+  if (scratch_holds != SCRATCH_FIRST_PASS || last_gradient_step != update->ntimestep)
+    error->all(FLERR,
+               "Pair sph/solid: the velocity gradient of step {} is read outside the first "
+               "pass's lifetime (after the force pass took its storage, or before the pass "
+               "ran); read it between fix sph/solid's pre_force and the force pass",
+               update->ntimestep);
+  return scratch;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -918,6 +932,7 @@ void PairSPHSolid::prepare_force_terms()
   // the cracks of the state just advanced, which the force pass sees
   crack_active = crack_flag && any_damage();
 
+  scratch_holds = SCRATCH_FORCE_TERMS;
   force_term_loops();
   comm_stage = COMM_TERMS;
   comm->forward_comm(this);

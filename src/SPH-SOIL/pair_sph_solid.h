@@ -50,7 +50,9 @@ class PairSPHSolid : public Pair {
   // First pass, called by fix sph/solid before the force pass of each step: the velocity
   // gradient L (eqs. 7 and 9) and, with continuity on, drho/dt (eq. 3) of every local atom.
   void compute_velocity_gradient();
-  const double *velocity_gradient(int i) const { return scratch[i]; }
+  // this step's velocity gradients, a row-major 3x3 per local atom; an error once the force
+  // pass has taken their storage for its terms, or before the first pass of the step
+  const double *const *velocity_gradients() const;
   bigint gradient_step() const { return last_gradient_step; }    // step of the last pass
 
   const SPHSoil::ElasticMaterial &material(int type) const { return materials[type]; }
@@ -101,6 +103,8 @@ class PairSPHSolid : public Pair {
   double **scratch;                // per-atom terms of the two passes, see the .cpp
   double *volume;                  // m / rho
   int moments_current;             // M^-1 holds the current positions
+  enum { SCRATCH_EMPTY, SCRATCH_FIRST_PASS, SCRATCH_FORCE_TERMS };
+  int scratch_holds;               // what the scratch rows hold now
   bigint last_gradient_step;
 
   // cracks that cut pairs (sph_crack.h), asked for by fix sph/damage
