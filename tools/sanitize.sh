@@ -23,9 +23,11 @@ if [ "$mode" = --valgrind ]; then
     cmake -S "$sph_soil_root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPH_SOIL_NATIVE=OFF
   fi
   cmake --build "$build" -j "$sph_soil_jobs" --target lmp sph_soil_unit_tests
-  # Open MPI's own start-up is not ours to report: its suppressions, and no leak check
+  # Open MPI's own start-up is not ours to report: its suppressions and ours for PMIx
+  # (tools/valgrind.supp), and no leak check (the ASan mode checks leaks)
   check=(valgrind -q --error-exitcode=99 --leak-check=no --track-origins=yes
-         --suppressions=/usr/share/openmpi/openmpi-valgrind.supp)
+         --suppressions=/usr/share/openmpi/openmpi-valgrind.supp
+         --suppressions=$sph_soil_root/tools/valgrind.supp)
   small="-var resolution 4"
 else
   build=${SPH_SOIL_SANITIZE_BUILD:-$sph_soil_root/build-sanitize}
