@@ -22,7 +22,7 @@ if [ "$mode" = --valgrind ]; then
   if [ ! -f "$build/CMakeCache.txt" ]; then
     cmake -S "$sph_soil_root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPH_SOIL_NATIVE=OFF
   fi
-  cmake --build "$build" -j "$sph_soil_jobs" --target lmp sph_soil_unit_tests
+  cmake --build "$build" -j "$sph_soil_jobs" --target lmp sph_soil_unit_tests sph_soil_api_tests
   # Open MPI's own start-up is not ours to report: its suppressions and ours for PMIx
   # (tools/valgrind.supp), and no leak check (the ASan mode checks leaks)
   check=(valgrind -q --error-exitcode=99 --leak-check=no --track-origins=yes
@@ -34,7 +34,7 @@ else
   if [ ! -f "$build/CMakeCache.txt" ]; then
     cmake -S "$sph_soil_root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPH_SOIL_SANITIZE=ON
   fi
-  cmake --build "$build" -j "$sph_soil_jobs" --target lmp sph_soil_unit_tests
+  cmake --build "$build" -j "$sph_soil_jobs" --target lmp sph_soil_unit_tests sph_soil_api_tests
   # leaks are checked too; Open MPI's own start-up allocations are suppressed (tools/lsan.supp)
   export ASAN_OPTIONS=detect_leaks=1:fast_unwind_on_malloc=0:abort_on_error=1:halt_on_error=1
   export LSAN_OPTIONS=suppressions=$sph_soil_root/tools/lsan.supp:print_suppressions=0
@@ -48,6 +48,8 @@ fi
 
 echo "== unit tests"
 "${check[@]}" "$build/tests/sph_soil_unit_tests" --gtest_brief=1
+echo "== interface tests"
+OMP_NUM_THREADS=1 "${check[@]}" "$build/tests/sph_soil_api_tests" --gtest_brief=1
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
