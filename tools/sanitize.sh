@@ -19,9 +19,9 @@ if [ "$mode" = --valgrind ]; then
   fi
   # valgrind does not know AVX-512: a portable build of its own
   build=${SPH_SOIL_VALGRIND_BUILD:-$sph_soil_root/build-valgrind}
-  if [ ! -f "$build/CMakeCache.txt" ]; then
-    cmake -S "$sph_soil_root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPH_SOIL_NATIVE=OFF
-  fi
+  # configured every time (cheap when nothing changed), so a tree built before a new target
+  # was added knows it
+  cmake -S "$sph_soil_root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPH_SOIL_NATIVE=OFF
   cmake --build "$build" -j "$sph_soil_jobs" --target lmp sph_soil_unit_tests sph_soil_api_tests
   # Open MPI's own start-up is not ours to report: its suppressions and ours for PMIx
   # (tools/valgrind.supp), and no leak check (the ASan mode checks leaks)
@@ -31,9 +31,7 @@ if [ "$mode" = --valgrind ]; then
   small="-var resolution 4"
 else
   build=${SPH_SOIL_SANITIZE_BUILD:-$sph_soil_root/build-sanitize}
-  if [ ! -f "$build/CMakeCache.txt" ]; then
-    cmake -S "$sph_soil_root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPH_SOIL_SANITIZE=ON
-  fi
+  cmake -S "$sph_soil_root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPH_SOIL_SANITIZE=ON
   cmake --build "$build" -j "$sph_soil_jobs" --target lmp sph_soil_unit_tests sph_soil_api_tests
   # leaks are checked too; Open MPI's own start-up allocations are suppressed (tools/lsan.supp)
   export ASAN_OPTIONS=detect_leaks=1:fast_unwind_on_malloc=0:abort_on_error=1:halt_on_error=1
