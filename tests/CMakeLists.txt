@@ -52,7 +52,9 @@ add_executable(sph_soil_api_tests ${CMAKE_CURRENT_SOURCE_DIR}/api/test_first_pas
 target_include_directories(sph_soil_api_tests PRIVATE ${SPH_SOIL_LAMMPS_LINK}/src
   ${SPH_SOIL_PKG_DIR} ${CMAKE_BINARY_DIR}/lammps/styles)
 target_link_libraries(sph_soil_api_tests PRIVATE GTest::gtest lammps)
-gtest_discover_tests(sph_soil_api_tests TEST_PREFIX "api."
+# listed when ctest runs, not after the build: the binary starts MPI, and a sanitizer build
+# would report Open MPI's start-up allocations as leaks at the end of a listing run
+gtest_discover_tests(sph_soil_api_tests TEST_PREFIX "api." DISCOVERY_MODE PRE_TEST
   PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 
 file(GLOB SPH_SOIL_PAIR_YAML CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/harness/pair-*.yaml)
