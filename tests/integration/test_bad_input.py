@@ -31,6 +31,9 @@ GOOD = dict(dimension=3, zboundary="s", atom_style="sph/solid", lattice="sc", zl
             pair_style="sph/solid 0.001", pair_coeff="pair_coeff 1 1 4e6 0.2 1330",
             fix_style="sph/solid", extra="")
 
+# a water content for fix sph/moisture's cases
+WATER = "fix water all property/atom d_w\nset group all d_w 0.3\n"
+
 CASES = {
     "poisson ratio 0.5": (dict(pair_coeff="pair_coeff 1 1 4e6 0.5 1330"),
                           r"Pair coeff sph/solid: Poisson's ratio 0\.5 must lie in \(-1, 0\.5\)"),
@@ -150,42 +153,42 @@ CASES = {
     # fix sph/moisture
     "moisture without field": (dict(extra="fix dry all sph/moisture diffusivity * 1e-8 dt 1"),
                                r"Fix sph/moisture: the water content is required \('field d_name'\)"),
-    "moisture without dt": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix dry all sph/moisture field d_w diffusivity * 1e-8"),
+    "moisture without dt": (dict(extra=WATER + "fix dry all sph/moisture field d_w diffusivity * 1e-8"),
                             r"Fix sph/moisture: the drying step is required \('dt T'\)"),
     "moisture field not d_": (dict(extra="fix dry all sph/moisture field i_w diffusivity * 1e-8 dt 1"),
                               r"Fix sph/moisture: field i_w must name a per-atom vector d_name"),
     "moisture field missing": (dict(extra="fix dry all sph/moisture field d_none diffusivity * 1e-8 dt 1"),
                                r"Fix sph/moisture dry: field d_none is not a per-atom vector"),
-    "moisture without diffusivity": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix dry all sph/moisture field d_w dt 1"),
+    "moisture without diffusivity": (dict(extra=WATER + "fix dry all sph/moisture field d_w dt 1"),
                                      r"Fix sph/moisture dry: no diffusivity for atom type 1"),
     "moisture negative water": (dict(extra="fix water all property/atom d_w\nset group all d_w -0.1\n"
                                            "fix dry all sph/moisture field d_w diffusivity * 1e-8 dt 1"),
                                 r"Fix sph/moisture dry: atom \d+ has a water content d_w that is negative"),
-    "moisture unstable drying step": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix dry all sph/moisture field d_w diffusivity * 1e-8 dt 1000"),
+    "moisture unstable drying step": (dict(extra=WATER + "fix dry all sph/moisture field d_w diffusivity * 1e-8 dt 1000"),
                                       r"Fix sph/moisture dry: drying step dt 1000 exceeds the stable step"),
-    "moisture factor not increasing": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix dry all sph/moisture field d_w diffusivity * 1e-8 "
+    "moisture factor not increasing": (dict(extra=WATER + "fix dry all sph/moisture field d_w diffusivity * 1e-8 "
                                                   "dt 1 diffusivity_factor 2 0.3 1 0.1 0.5"),
                                        r"Fix sph/moisture: the water contents of diffusivity_factor must increase"),
-    "moisture factor negative": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix dry all sph/moisture field d_w diffusivity * 1e-8 "
+    "moisture factor negative": (dict(extra=WATER + "fix dry all sph/moisture field d_w diffusivity * 1e-8 "
                                             "dt 1 diffusivity_factor 2 0.1 -1 0.3 1"),
                                  r"Fix sph/moisture: diffusivity_factor point 1 \(0.1 -1\) must have"),
-    "moisture factor too few points": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix dry all sph/moisture field d_w diffusivity * 1e-8 "
+    "moisture factor too few points": (dict(extra=WATER + "fix dry all sph/moisture field d_w diffusivity * 1e-8 "
                                                   "dt 1 diffusivity_factor 3 0.1 1 0.3 1"),
                                        r"Illegal fix sph/moisture diffusivity_factor command: missing argument"),
-    "moisture factor no points": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix dry all sph/moisture field d_w diffusivity * 1e-8 "
+    "moisture factor no points": (dict(extra=WATER + "fix dry all sph/moisture field d_w diffusivity * 1e-8 "
                                              "dt 1 diffusivity_factor 0"),
                                   r"Fix sph/moisture: diffusivity_factor needs at least one point, not 0"),
-    "moisture property zero": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix s all property/atom d_s\nfix dry all sph/moisture field d_w "
+    "moisture property zero": (dict(extra=WATER + "fix s all property/atom d_s\nfix dry all sph/moisture field d_w "
                                           "diffusivity * 1e-8 dt 1 property d_s 2 0.1 8000 0.3 0"),
                                r"Fix sph/moisture: property point 2 \(0.3 0\) must have a finite water "
                                r"content and a value > 0"),
-    "moisture property field missing": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix dry all sph/moisture field d_w diffusivity * 1e-8 "
+    "moisture property field missing": (dict(extra=WATER + "fix dry all sph/moisture field d_w diffusivity * 1e-8 "
                                                    "dt 1 property d_s 1 0.1 8000"),
                                         r"Fix sph/moisture dry: property d_s is not a per-atom vector"),
-    "moisture property is the water": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix dry all sph/moisture field d_w diffusivity * 1e-8 "
+    "moisture property is the water": (dict(extra=WATER + "fix dry all sph/moisture field d_w diffusivity * 1e-8 "
                                                   "dt 1 property d_w 1 0.1 8000"),
                                        r"Fix sph/moisture: property d_w cannot be the water content field"),
-    "moisture property twice": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix s all property/atom d_s\nfix dry all sph/moisture field d_w "
+    "moisture property twice": (dict(extra=WATER + "fix s all property/atom d_s\nfix dry all sph/moisture field d_w "
                                            "diffusivity * 1e-8 dt 1 property d_s 1 0.1 8000 property d_s 1 0.1 9000"),
                                 r"Fix sph/moisture: property d_s is given twice"),
     "damage energy field with the brittle rule": (dict(extra="fix g all property/atom d_g\nset group all d_g 0.5\n"
@@ -198,10 +201,10 @@ CASES = {
     "damage energy field that snaps back": (dict(extra="fix g all property/atom d_g\nset group all d_g 1e-6\n"
                                                        "fix dmg all sph/damage strength 1 4000 energy_field d_g"),
                                             r"Fix sph/damage dmg: the crack band of atom \d+ .* would snap back"),
-    "moisture without fix sph/solid": (dict(fix_style="nve", extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix dry all sph/moisture "
+    "moisture without fix sph/solid": (dict(fix_style="nve", extra=WATER + "fix dry all sph/moisture "
                                                       "field d_w diffusivity * 1e-8 dt 1 shrinkage 0.2 0.1"),
                                                  r"(Fix sph/moisture requires fix sph/solid|a run needs fix sph/solid)"),
-    "moisture fixed group missing": (dict(extra="fix water all property/atom d_w\nset group all d_w 0.3\nfix dry all sph/moisture field d_w diffusivity * 1e-8 "
+    "moisture fixed group missing": (dict(extra=WATER + "fix dry all sph/moisture field d_w diffusivity * 1e-8 "
                                                 "dt 1 fixed nowhere"),
                                      r"Fix sph/moisture: fixed group nowhere does not exist"),
     "moisture wrong atom style": (dict(atom_style="atomic", set_lines="mass 1 1e-6",
