@@ -11,7 +11,8 @@
 //   a crack reaches its top when the top cell is cracked, and its depth is the run of
 //   cracked cells down from the top; it runs through when that reaches the bottom;
 //   the base has let go when the bottom cell is cracked or has lifted by a quarter bin.
-// A crack is a run of columns cracked at the top; its position is the run's middle.
+// A crack is a run of columns cracked at the top (as deep as `depth` at its deepest); its
+// position is the run's middle.
 // See doc/compute_sph_cracks.rst for the outputs.
 
 #include "compute_sph_cracks.h"
@@ -56,11 +57,11 @@ enum { POSITION = 0, DEPTH, THROUGH, PER_CRACK };
 }    // namespace
 
 /* ----------------------------------------------------------------------
-   compute ID group sph/cracks [axis x|y] [bin width] [threshold f]
+   compute ID group sph/cracks [axis x|y] [bin width] [threshold f] [depth d]
 ------------------------------------------------------------------------- */
 
 ComputeSPHCracks::ComputeSPHCracks(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), along(0), up(2), bin_width(0.0), threshold(0.5), lo(0.0), hi(0.0),
+    Compute(lmp, narg, arg), along(0), up(2), bin_width(0.0), threshold(0.5), min_depth(0.0), lo(0.0), hi(0.0),
     bottom(0.0), top(0.0), ncolumns(0), nrows(0), max_cracks(0), counted_step(-1)
 {
   if (!atom->style_match("sph/solid"))
@@ -88,6 +89,12 @@ ComputeSPHCracks::ComputeSPHCracks(LAMMPS *lmp, int narg, char **arg) :
       threshold = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(threshold > 0.0 && threshold <= 1.0))
         error->all(FLERR, "Compute sph/cracks: threshold {} must lie in (0, 1]", arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "depth") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "compute sph/cracks depth", error);
+      min_depth = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(min_depth >= 0.0) || !std::isfinite(min_depth))
+        error->all(FLERR, "Compute sph/cracks: depth {} must be >= 0", arg[iarg + 1]);
       iarg += 2;
     } else {
       error->all(FLERR, "Compute sph/cracks: unknown keyword {}", arg[iarg]);
@@ -234,8 +241,9 @@ void ComputeSPHCracks::count()
     if (cracked_cell(c, 0) || uplift(c, 0) > LIFTED * bin_width) debonded++;
   }
 
-  // cracks: runs of columns cracked at the top; those reaching an end column do not split
-  // the layer
+  // cracks: runs of columns cracked at the top, as deep as asked; those reaching an end
+  // column do not split the layer.  A run too shallow is no crack, so that counts compare
+  // across resolutions (a finer lattice sees shallower cracks).
   for (int k = 0; k < max_cracks; k++)
     for (int v = 0; v < PER_CRACK; v++) array[k][v] = 0.0;
   int cracks = 0, interior = 0, through = 0;
@@ -247,6 +255,11 @@ void ComputeSPHCracks::count()
     }
     int end = c, deepest = 0;
     for (; end < ncolumns && depth[end] > 0; end++) deepest = MAX(deepest, depth[end]);
+    // the cells have the bin's height; a small share of it absorbs round-off
+    if (deepest * bin_width < min_depth - 1e-9 * bin_width) {
+      c = end;
+      continue;
+    }
     const double position = lo + 0.5 * (c + end - 1) * bin_width;
     if (cracks < max_cracks) {
       array[cracks][POSITION] = position;

@@ -32,6 +32,7 @@ class ComputeSPHCracks : public Compute {
   int up;                 // vertical axis: z in 3D, y in 2D
   double bin_width;       // 0: the pair style's particle spacing
   double threshold;       // damaged share of a cell's particles that makes it cracked
+  double min_depth;       // a run of columns cracked at the top is a crack from this depth
   double lo, hi;          // reference extent of the group along the length
   double bottom, top;     // and in height
   int ncolumns, nrows;    // cells of the reference configuration: columns x rows

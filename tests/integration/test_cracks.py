@@ -19,24 +19,24 @@ set group all sph/rho 1330
 pair_style sph/solid 0.001
 pair_coeff * * 4e6 0.2 1330 4000 0.1
 fix integrate all sph/solid
-compute cracks all sph/cracks
+compute cracks all sph/cracks {keywords}
 thermo_style custom step c_cracks[*]
 """
 
 ROWS = 8    # particles through the thickness
 
 
-def measure(dim, columns_and_depths, debonded_columns=()):
+def measure(dim, columns_and_depths, debonded_columns=(), keywords=""):
     """Cracks of given depths (rows from the top) in given columns of a 40-column layer,
     and columns whose bottom row is cracked; returns the compute's vector and array."""
     from lammps import lammps
     lmp = lammps(cmdargs=["-screen", "none", "-log", "none", "-nocite"])
     if dim == 2:
         text = LAYER.format(dim=2, zb="p", lattice="sq", oz=0.0, ny=ROWS, zrange="-0.5 0.5",
-                            mass=1330e-6)
+                            mass=1330e-6, keywords=keywords)
     else:
         text = LAYER.format(dim=3, zb="s", lattice="sc", oz=0.5, ny=5, zrange=f"0 {ROWS}",
-                            mass=1330e-9)
+                            mass=1330e-9, keywords=keywords)
     lmp.commands_string(text)
     n = lmp.extract_global("nlocal")
     x = lmp.numpy.extract_atom("x", nelem=n, dim=3)
@@ -81,3 +81,17 @@ def test_cracks_at_the_ends_do_not_split_the_layer():
     vector, _ = measure(2, [(0, ROWS), (39, ROWS), (20, ROWS)])
     assert vector[0] == 3 and vector[4] == 3
     assert vector[1] == pytest.approx(0.040 / 2, rel=1e-12)    # one interior crack
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_cracks_shallower_than_the_depth_asked_are_not_counted(dim):
+    # 1, 2, 3 and 8 rows deep (of 1 mm) at columns 5, 15, 25 and 35; from 2.5 mm the last two
+    vector, array = measure(dim, [(5, 1), (15, 2), (25, 3), (35, ROWS)], keywords="depth 2.5e-3")
+    assert vector[0] == 2 and vector[4] == 1
+    assert np.allclose(array[:2, 0], [25.5e-3, 35.5e-3], rtol=1e-12)
+    assert vector[5] == pytest.approx(10e-3, rel=1e-12)
+    # a depth of exactly 2 rows counts the 2-row crack (the cells are 1 mm high)
+    vector, _ = measure(dim, [(5, 1), (15, 2), (25, 3), (35, ROWS)], keywords="depth 2e-3")
+    assert vector[0] == 3
+    vector, _ = measure(dim, [(5, 1), (15, 2), (25, 3), (35, ROWS)])
+    assert vector[0] == 4
