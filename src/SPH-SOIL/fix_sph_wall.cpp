@@ -115,7 +115,6 @@ void FixSPHWall::init()
   }
 
   // every virtual particle must lie outside the material, and the layers should be deep
-  // enough to fill the kernel support of a real particle on the plane
   // enough to fill the kernel support of a real particle on the plane; and every particle
   // of the material must lie on its side, else it starts (or, in a later run, ended up)
   // inside the wall
