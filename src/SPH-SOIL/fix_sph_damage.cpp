@@ -10,7 +10,10 @@
 //     atom style's outputs derive it), so that restart and data files hold the whole state.
 //     Cracks cut the pair interactions (pair sph/solid, sph_crack.h).
 //   brittle: the paper's rule of section 2.2, on the stress itself.
-// Fix sph/solid advances the stress and calls update() after it each step.
+// Fix sph/solid advances the stress and calls update() after it each step.  With a nonlocal
+// onset (keyword nonlocal) an intact particle starts to crack only when the opening stress
+// averaged over a radius R reaches its strength (sph_damage.h); the average takes a full
+// neighbour list to R of its own, and fix sph/solid asks for it before update().
 
 #include "fix_sph_damage.h"
 
@@ -20,6 +23,9 @@
 #include "error.h"
 #include "force.h"
 #include "modify.h"
+#include "neigh_list.h"
+#include "neigh_request.h"
+#include "neighbor.h"
 #include "pair_sph_solid.h"
 #include "sph_elastic.h"
 
@@ -36,6 +42,10 @@ namespace {
 // three resolutions (doc/fracture.md)
 constexpr double DEFAULT_BAND_FACTOR = 1.7;
 constexpr double MAX_BAND_FACTOR = 100.0;
+// below two spacings the average of the nonlocal onset is over too few particles to differ
+// from the particle's own stress
+constexpr double MIN_ONSET_RADIUS_SPACINGS = 2.0;
+enum { OPENING, VOLUME, NFORWARD };
 enum { DAMAGED = 0, DAMAGED_FRACTION, CRACKED, DISSIPATED, NVALUES };
 }    // namespace
 
@@ -43,13 +53,14 @@ enum { DAMAGED = 0, DAMAGED_FRACTION, CRACKED, DISSIPATED, NVALUES };
    fix ID group sph/damage [model softening|brittle] [law linear|exponential]
        [strength types sigma_t] [strength_field d_name] [energy types G_f]
        [energy_field d_name] [band factor] [cut yes|no] [residual keep|release]
+       [nonlocal R]
 ------------------------------------------------------------------------- */
 
 FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), model(Model::SOFTENING), law(SofteningLaw::LINEAR),
     band_factor(DEFAULT_BAND_FACTOR), cut_pairs(-1), effective_stress(0), keep_residual(false),
     band_width(0.0), strength_field(nullptr), strength_index(-1), energy_field(nullptr),
-    energy_index(-1), released(0.0), pair(nullptr)
+    energy_index(-1), released(0.0), onset_radius(0.0), list(nullptr), pair(nullptr)
 {
   if (!atom->style_match("sph/solid"))
     error->all(FLERR, "Fix sph/damage requires atom_style sph/solid");
@@ -106,6 +117,13 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage cut", error);
       cut_pairs = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "nonlocal") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage nonlocal", error);
+      onset_radius = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(onset_radius >= 0.0) || !std::isfinite(onset_radius))
+        error->all(FLERR, "Fix sph/damage: nonlocal {} must be a radius >= 0 (0: local onset)",
+                   arg[iarg + 1]);
+      iarg += 2;
     } else if (strcmp(arg[iarg], "residual") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage residual", error);
       if (strcmp(arg[iarg + 1], "keep") == 0) keep_residual = true;
@@ -142,6 +160,7 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
   extscalar = 0;
   extlist = new int[NVALUES]{1, 0, 1, 1};
   restart_global = 1;    // the energy the paper's rule has taken away
+  comm_forward = NFORWARD;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -212,6 +231,41 @@ void FixSPHDamage::init()
   strength_index = strength_field ? find_positive_field("strength_field", strength_field) : -1;
   energy_index = energy_field ? find_positive_field("energy_field", energy_field) : -1;
   check_types_present();
+  if (onset_radius > 0.0) init_nonlocal_onset();
+}
+
+/* ----------------------------------------------------------------------
+   the nonlocal onset: its weight, its neighbour list, and ghosts to R
+------------------------------------------------------------------------- */
+
+void FixSPHDamage::init_nonlocal_onset()
+{
+  const double spacing = pair->particle_spacing();
+  if (onset_radius < MIN_ONSET_RADIUS_SPACINGS * spacing && comm->me == 0)
+    error->warning(FLERR, "Fix sph/damage {}: nonlocal radius {:.4g} is less than {} particle "
+                   "spacings ({:.4g}): the onset is averaged over too few particles to differ "
+                   "from the local rule", id, onset_radius, MIN_ONSET_RADIUS_SPACINGS, spacing);
+  // ghosts reach the pair's cutoff plus the skin, or farther if the user asked (the
+  // neighbour lists, which set the former, are set up after the fixes)
+  const double reach = onset_radius + neighbor->skin;
+  const double ghosts = MAX(comm->get_comm_cutoff(), force->pair->cutforce + neighbor->skin);
+  if (ghosts < reach)
+    error->all(FLERR, "Fix sph/damage {}: nonlocal radius {:.4g} needs ghost atoms to {:.4g} "
+               "(R + neighbor skin), beyond the communication cutoff {:.4g}: add "
+               "'comm_modify cutoff {:.4g}' before the run", id, onset_radius, reach, ghosts,
+               reach);
+  // occasional, rebuilt only after a re-neighbouring, with the skin that a perpetual list
+  // has: a perpetual list longer than the pair's would become the parent of the others,
+  // which LAMMPS then trims to nothing
+  neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL)
+      ->set_cutoff(reach);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHDamage::init_list(int /*id*/, NeighList *ptr)
+{
+  list = ptr;
 }
 
 /* ----------------------------------------------------------------------
@@ -317,6 +371,81 @@ void FixSPHDamage::check_types_present()
 }
 
 /* ----------------------------------------------------------------------
+   with a nonlocal onset, after the stress update of a step: the carried
+   opening stress of the group averaged over R, for the intact local atoms
+   the average can hold (those loaded past their own strength; for all
+   others the gate is open or shut whatever the average)
+------------------------------------------------------------------------- */
+
+void FixSPHDamage::average_opening_stress(int integrated)
+{
+  if (!(onset_radius > 0.0)) return;
+  const int nlocal = atom->nlocal;
+  double **x = atom->x;
+  double **stress = atom->smd_stress;
+  const double *damage = atom->damage;
+  const double *rmass = atom->rmass;
+  const double *rho = atom->rho;
+  const int *mask = atom->mask;
+  const bool planar = domain->dimension == 2;
+  const bool effective = effective_stress != 0;
+
+  opening.resize(atom->nmax);
+  volumes.resize(atom->nmax);
+  averaged.resize(nlocal);
+  // particles outside the group weigh nothing; the gate can hold only the intact ones
+  // loaded past their own strength, and with none of those anywhere there is nothing to do
+  int held = 0;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) {
+      opening[i] = volumes[i] = 0.0;
+      continue;
+    }
+    volumes[i] = rmass[i] / rho[i];
+    opening[i] = planar ? carried_opening_stress<2>(stress[i], damage[i], effective)
+                        : carried_opening_stress<3>(stress[i], damage[i], effective);
+    averaged[i] = opening[i];
+    if (damage[i] <= 0.0 && opening[i] >= strength_of(i) && (mask[i] & integrated)) held = 1;
+  }
+  int any_held = 0;
+  MPI_Allreduce(&held, &any_held, 1, MPI_INT, MPI_MAX, world);
+  if (!any_held) return;
+  comm->forward_comm(this);
+  if (!held) return;
+  neighbor->build_one(list);
+
+  const double inv_radius_sq = 1.0 / (onset_radius * onset_radius);
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    if (!(mask[i] & groupbit) || !(mask[i] & integrated)) continue;
+    if (damage[i] > 0.0 || opening[i] < strength_of(i)) continue;
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    double sum = volumes[i] * opening[i], weights = volumes[i];
+    const int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
+      const double w = bell_weight(dx * dx + dy * dy + dz * dz, inv_radius_sq) * volumes[j];
+      sum += w * opening[j];
+      weights += w;
+    }
+    averaged[i] = sum / weights;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   whether local atom i may start to crack this step
+------------------------------------------------------------------------- */
+
+bool FixSPHDamage::may_start(int i, double strength) const
+{
+  return !(onset_radius > 0.0) || onset_allowed(atom->damage[i], averaged[i], strength);
+}
+
+/* ----------------------------------------------------------------------
    after the stress update of a step: the damage of the local atoms
    [from, to) of the group (and under the paper's rule their stress)
 ------------------------------------------------------------------------- */
@@ -338,10 +467,13 @@ template <int DIM> void FixSPHDamage::soften_atoms(int from, int to, int integra
   const int *mask = atom->mask;
   for (int i = from; i < to; i++) {
     if (!(mask[i] & groupbit) || !(mask[i] & integrated)) continue;
-    if (strength_index < 0 && energy_index < 0)
-      damage[i] = soften<DIM>(bands[type[i]], stress[i], damage[i]);
-    else
-      damage[i] = soften<DIM>(band_of(i), stress[i], damage[i]);
+    if (strength_index < 0 && energy_index < 0) {
+      const CrackBand &band = bands[type[i]];
+      if (may_start(i, band.strength())) damage[i] = soften<DIM>(band, stress[i], damage[i]);
+    } else {
+      const CrackBand band = band_of(i);
+      if (may_start(i, band.strength())) damage[i] = soften<DIM>(band, stress[i], damage[i]);
+    }
   }
 }
 
@@ -360,6 +492,7 @@ void FixSPHDamage::fail_atoms(int from, int to, int integrated)
   for (int i = from; i < to; i++) {
     if (!(mask[i] & groupbit) || !(mask[i] & integrated) || damage[i] >= 1.0) continue;
     const double strength = strength_of(i);
+    if (!may_start(i, strength)) continue;
     double before[6];
     for (int c = 0; c < 6; c++) before[c] = stress[i][c];
     if (planar ? apply_tensile_failure_2d(stress[i], strength)
@@ -451,4 +584,28 @@ void FixSPHDamage::write_restart(FILE *fp)
 void FixSPHDamage::restart(char *buf)
 {
   released = comm->me == 0 ? *reinterpret_cast<const double *>(buf) : 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSPHDamage::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/,
+                                    int * /*pbc*/)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    buf[m++] = opening[list_[k]];
+    buf[m++] = volumes[list_[k]];
+  }
+  return m;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHDamage::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int k = first; k < first + n; k++) {
+    opening[k] = buf[m++];
+    volumes[k] = buf[m++];
+  }
 }

@@ -26,11 +26,14 @@ class FixSPHDamage : public Fix {
 
   int setmask() override;
   void init() override;
+  void init_list(int, class NeighList *) override;
   double compute_scalar() override;
   double compute_vector(int) override;
   void *extract(const char *, int &) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
 
   // Fix sph/solid advances the stress of the atoms of the group (under the crack band model
   // their effective stress; under the paper's rule the stress itself, with its rate scaled
@@ -38,6 +41,9 @@ class FixSPHDamage : public Fix {
   // bits integrated), once a step.
   bool scales_rate_by_damage() const { return model == Model::BRITTLE; }
   void update(int from, int to, int integrated);
+  // with a nonlocal onset, fix sph/solid calls this once a step, after the stress update and
+  // before update(): the opening stress of the group averaged over the radius
+  void average_opening_stress(int integrated);
 
   // pair sph/solid reads how this fix's cracks cut pairs
   bool cuts_pairs() const { return cut_pairs; }
@@ -62,6 +68,11 @@ class FixSPHDamage : public Fix {
   char *energy_field;                     // d_name of a per-atom fracture energy, or nullptr
   int energy_index;
   double released;                        // energy the paper's rule took away, this rank
+  double onset_radius;                    // R of the nonlocal onset; 0: local
+  class NeighList *list;                  // full, to R + skin (only with a nonlocal onset)
+  std::vector<double> opening;            // carried opening stress, local and ghost atoms
+  std::vector<double> volumes;            // m / rho in the group, else 0; local and ghost
+  std::vector<double> averaged;           // its average over R, local atoms of the step
   class PairSPHSolid *pair;
 
   void parse_per_type(const char *, const char *, const char *, std::vector<double> &);
@@ -70,6 +81,8 @@ class FixSPHDamage : public Fix {
   SPHSoil::CrackBand band_of(int) const;
   template <int DIM> void soften_atoms(int, int, int);
   void fail_atoms(int, int, int);
+  bool may_start(int i, double strength) const;
+  void init_nonlocal_onset();
   void count(double *);
 };
 

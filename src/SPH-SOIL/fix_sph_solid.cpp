@@ -217,7 +217,10 @@ void FixSPHSolid::advance_state()
   advance_loop(bad_density, bad_stress);
   if (bad_density >= 0) report_blow_up(bad_density, "has a non-positive or non-finite density");
   if (bad_stress >= 0) report_blow_up(bad_stress, "has a non-finite stress");
-  for (auto &dmg : damages) damage_loop(dmg);
+  for (auto &dmg : damages) {
+    dmg->average_opening_stress(groupbit);
+    damage_loop(dmg);
+  }
 }
 
 /* ----------------------------------------------------------------------

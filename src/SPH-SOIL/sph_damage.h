@@ -199,6 +199,44 @@ namespace SPHSoil {
     return d > damage ? d : damage;
   }
 
+  // ---------------------------------------------------------------------------------------
+  // Nonlocal onset (the theory of critical distances, Taylor 2007): a particle may start to
+  // crack only when the opening stress averaged over a material radius R around it reaches
+  // its strength, not when its own stress does.  Where the stress is uniform over R the gate
+  // changes nothing; where it is steep over R (a dried skin, a crack tip) it holds the onset
+  // until a material volume, not one particle, is loaded to the strength, so that when and
+  // where cracks start no longer depends on the particle spacing once dp is small against R.
+  // After the onset the crack band softens on the particle's own strain as before.
+  // ---------------------------------------------------------------------------------------
+
+  // The largest principal stress a particle carries: under the crack band its effective
+  // stress less d times the tensile part, whose largest principal value is (1 - d) sigma_1;
+  // under the paper's rule the stress itself.  In 2D the in-plane value.
+  template <int DIM>
+  inline double carried_opening_stress(const double stress[6], double damage, bool effective)
+  {
+    double largest, smallest;
+    if (DIM == 2) principal_in_plane(stress, largest, smallest);
+    else largest = largest_principal(stress);
+    if (effective && largest > 0.0) largest *= 1.0 - damage;
+    return largest;
+  }
+
+  // The weight of the average: the bell-shaped function of Bazant and Jirasek (2002),
+  // w = (1 - r^2 / R^2)^2 inside R and 0 outside, a polynomial in r^2 (no square root).
+  inline double bell_weight(double rsq, double inv_radius_sq)
+  {
+    const double q = 1.0 - rsq * inv_radius_sq;
+    return q > 0.0 ? q * q : 0.0;
+  }
+
+  // The gate itself: an intact particle starts to crack only once the averaged opening
+  // stress reaches its strength; a particle already damaged goes on by the local rule.
+  inline bool onset_allowed(double damage, double averaged_opening_stress, double strength)
+  {
+    return damage > 0.0 || averaged_opening_stress >= strength;
+  }
+
 }    // namespace SPHSoil
 }    // namespace LAMMPS_NS
 

@@ -119,6 +119,14 @@ CASES = {
                                      "fix d1 a sph/damage model brittle strength 1 4000\n"
                                      "fix d2 b sph/damage strength 1 4000 energy 1 0.5"),
                           r"Fix sph/damage d2: fix sph/damage d1 runs the other model"),
+    "damage nonlocal negative": (dict(extra="fix dmg all sph/damage strength 1 4000 energy 1 0.5 "
+                                            "nonlocal -1e-3"),
+                                 r"Fix sph/damage: nonlocal -1e-3 must be a radius >= 0"),
+    "damage nonlocal beyond the ghosts": (dict(extra="fix dmg all sph/damage strength 1 4000 "
+                                                     "energy 1 0.5 nonlocal 5e-3"),
+                                          r"Fix sph/damage dmg: nonlocal radius 0\.005 needs ghost "
+                                          r"atoms to 0\.006 .*beyond the communication cutoff 0\.003[0-9]*: add "
+                                          r"'comm_modify cutoff 0\.006'"),
     "damage groups that overlap": (dict(extra="fix d1 all sph/damage model brittle strength 1 4000\n"
                                               "fix d2 all sph/damage model brittle strength 1 4000"),
                                    r"the groups of two sph/damage fixes share atoms"),

@@ -158,3 +158,74 @@ def test_closed_crack_carries_compression(dim):
     cracked = traction_across_crack(dim, "yes", -SIGMA_T)
     print(f"{dim}D: a closed cracked layer passes on {cracked / intact:.4f} of the compression")
     assert cracked / intact == pytest.approx(1.0, abs=0.05)
+
+
+# --- the nonlocal onset: a loaded band over a weaker-loaded base, one step ----------------
+
+LOADED_BAND = """
+units si
+atom_style sph/solid
+atom_modify map array
+comm_modify vel yes cutoff 0.004
+dimension {dim}
+boundary p s p
+lattice {lattice} 0.0005 origin 0.5 0.5 {oz}
+region box block 0 16 0 24 {zrange}
+create_box 1 box
+create_atoms 1 box
+set group all mass {mass}
+set group all sph/rho 1330
+pair_style sph/solid 0.0005
+pair_coeff * * 4e6 0.2 1330 4000 0.1
+neighbor 0.00015 bin
+fix integrate all sph/solid
+fix damage all sph/damage {onset}
+timestep 1e-7
+"""
+BAND_BOTTOM = 0.006    # the band loaded past the strength: y from 6 to 12 mm, the top free
+ONSET_RADIUS = 0.002
+
+
+def band_damage(dim, nonlocal_radius):
+    """Damage after one step of a block whose top 6 mm carry sigma_xx = 1.2 sigma_t and the
+    6 mm below 0.5 sigma_t; the y of each particle."""
+    from lammps import lammps
+    lmp = lammps(cmdargs=["-screen", "none", "-log", "none", "-nocite"])
+    lmp.commands_string(LOADED_BAND.format(
+        dim=dim, lattice="sc" if dim == 3 else "sq", oz=0.5 if dim == 3 else 0.0,
+        zrange="0 8" if dim == 3 else "-0.5 0.5",
+        mass=1330 * 0.5e-3 ** 3 if dim == 3 else 1330 * 0.5e-3 ** 2,
+        onset=f"nonlocal {nonlocal_radius}" if nonlocal_radius else ""))
+    n = lmp.extract_global("nlocal")
+    stress = lmp.numpy.extract_atom("smd_stress", nelem=n, dim=6)
+    x = lmp.numpy.extract_atom("x", nelem=n, dim=3)
+    y = x[:, 1].copy()
+    stress[:, 0] = np.where(y > BAND_BOTTOM, 1.2 * SIGMA_T, 0.5 * SIGMA_T)
+    lmp.command("run 1")
+    damage = lmp.numpy.extract_atom("damage", nelem=n).copy()
+    y = lmp.numpy.extract_atom("x", nelem=n, dim=3)[:, 1].copy()
+    lmp.close()
+    return y, damage
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_nonlocal_onset_waits_for_a_loaded_volume(dim):
+    """Every particle of the band is loaded past its strength. Under the local rule all of
+    them start to crack; with the nonlocal onset only those whose whole radius R lies in the
+    band (averaged stress 1.2 sigma_t exactly, the free top included: the average is over
+    the material there is), and not the band's lowest row, half of whose radius lies in the
+    base at 0.5 sigma_t."""
+    y, local = band_damage(dim, 0.0)
+    band = y > BAND_BOTTOM
+    assert np.all(local[band] > 0.0) and np.all(local[~band] == 0.0)
+    y, damage = band_damage(dim, ONSET_RADIUS)
+    deep = y > BAND_BOTTOM + ONSET_RADIUS
+    lowest = band & (y < BAND_BOTTOM + 0.0005)
+    print(f"{dim}D: {np.count_nonzero(damage > 0)} particles start to crack of "
+          f"{np.count_nonzero(band)} loaded past the strength; {np.count_nonzero(deep)} lie "
+          f"a radius inside the band")
+    assert np.all(damage[deep] > 0.0)
+    assert np.all(damage[lowest] == 0.0)
+    assert np.all(damage[~band] == 0.0)
+    # a particle that has started goes on by its own strain: the same damage as the local rule
+    assert np.allclose(damage[deep], local[deep], rtol=1e-12)

@@ -114,3 +114,24 @@ def test_crack_band_state_agrees_on_one_two_and_three_ranks(lmp_run):
         for k in range(1, 7):
             c = f"c_s[{k}]"
             assert np.abs(other[c] - reference[c]).max() <= 1e-8 * stress_scale, (nprocs, grid, c)
+
+
+# the same crack band with the nonlocal onset: its average reaches across ranks through the
+# ghosts of its own neighbour list
+NONLOCAL_CRACK_BAND = ("comm_modify cutoff 0.004\n"
+                       "fix damage soil sph/damage strength 1 1000 energy 1 1e-3 nonlocal 3e-3")
+
+
+def test_nonlocal_onset_agrees_on_one_two_and_three_ranks(lmp_run):
+    reference = final_state(lmp_run, 1, "on", "yes", damage=NONLOCAL_CRACK_BAND)
+    local = final_state(lmp_run, 1, "on", "yes", damage=CRACK_BAND)
+    damaged = reference["c_s[11]"] > 0
+    print(f"{damaged.sum()} damaged particles with the nonlocal onset, "
+          f"{(local['c_s[11]'] > 0).sum()} with the local one, of {len(damaged)}")
+    assert damaged.sum() > 10
+    assert np.abs(reference["c_s[11]"] - local["c_s[11]"]).max() > 0.01    # the gate acted
+    for nprocs, newton, grid in ((2, "on", "2 1 1"), (3, "on", "1 1 3"), (2, "off", "* * *")):
+        other = final_state(lmp_run, nprocs, newton, "yes", grid, damage=NONLOCAL_CRACK_BAND)
+        assert np.abs(other["c_s[11]"] - reference["c_s[11]"]).max() <= 1e-8, (nprocs, grid)
+        for c in ("xu", "yu", "zu"):
+            assert np.abs(other[c] - reference[c]).max() <= 1e-8 * np.abs(reference[c]).max()

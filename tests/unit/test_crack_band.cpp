@@ -165,6 +165,47 @@ TEST(Soften, DamageFollowsTheLargestPrincipalEffectiveStress)
   EXPECT_NEAR(soften<2>(band, planar, 0.0), band.damage(6000.0 / E), 1e-12);
 }
 
+TEST(NonlocalOnset, CarriedOpeningStressIsTheLargestPrincipalOfTheDegradedStress)
+{
+  const double axis[3] = {-0.4, 1.0, 0.8};
+  double Q[3][3], s[6], nominal[6];
+  rotation(axis, 1.1, Q);
+  const double l[3] = {6000.0, 3000.0, -1e4};
+  rotated_diagonal(l, Q, s);
+  for (const double d : {0.0, 0.4, 1.0}) {
+    degrade_tension<3>(s, d, nominal);
+    const double expected = (1.0 - d) * 6000.0;
+    EXPECT_NEAR(carried_opening_stress<3>(s, d, true), expected, 1e-9 * 6000.0);
+    EXPECT_NEAR(largest_principal(nominal), expected, 1e-9 * 6000.0);
+  }
+  // the paper's rule: the stress is what the particle carries
+  EXPECT_NEAR(carried_opening_stress<3>(s, 0.4, false), 6000.0, 1e-9 * 6000.0);
+  // under compression the damage takes nothing off
+  const double comp[3] = {-500.0, -2000.0, -1e4};
+  rotated_diagonal(comp, Q, s);
+  EXPECT_NEAR(carried_opening_stress<3>(s, 0.7, true), -500.0, 1e-9 * 1e4);
+  // 2D: the in-plane principal stress, not the plane-strain sigma_zz
+  const double planar[6] = {2000.0, -1000.0, 9e4, 0.0, 0.0, 0.0};
+  EXPECT_NEAR(carried_opening_stress<2>(planar, 0.5, true), 1000.0, 1e-12);
+}
+
+TEST(NonlocalOnset, BellWeightFallsFromOneAtTheCentreToZeroAtTheRadius)
+{
+  const double R = 3e-3, inv = 1.0 / (R * R);
+  EXPECT_EQ(bell_weight(0.0, inv), 1.0);
+  EXPECT_NEAR(bell_weight(0.25 * R * R, inv), 0.5625, 1e-15);    // (1 - 1/4)^2 at R/2
+  EXPECT_EQ(bell_weight(R * R, inv), 0.0);
+  EXPECT_EQ(bell_weight(4.0 * R * R, inv), 0.0);    // beyond R, not (1 - 4)^2
+}
+
+TEST(NonlocalOnset, TheGateHoldsOnlyIntactParticlesBelowTheAveragedStrength)
+{
+  EXPECT_FALSE(onset_allowed(0.0, 0.999 * SIGMA_T, SIGMA_T));
+  EXPECT_TRUE(onset_allowed(0.0, SIGMA_T, SIGMA_T));
+  // a crack that has started goes on by its own strain whatever the average
+  EXPECT_TRUE(onset_allowed(0.05, 0.0, SIGMA_T));
+}
+
 TEST(LargestPrincipal, AgreesWithJacobi)
 {
   std::mt19937 gen(5);
