@@ -254,7 +254,7 @@ void FixSPHDamage::init_nonlocal_onset()
                "(R + neighbor skin), beyond the communication cutoff {:.4g}: add "
                "'comm_modify cutoff {:.4g}' before the run", id, onset_radius, reach, ghosts,
                reach);
-  // occasional, rebuilt only after a re-neighbouring, with the skin that a perpetual list
+  // occasional, rebuilt after each re-neighbouring, with the skin that a perpetual list
   // has: a perpetual list longer than the pair's would become the parent of the others,
   // which LAMMPS then trims to nothing
   neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL)
@@ -380,6 +380,10 @@ void FixSPHDamage::check_types_present()
 void FixSPHDamage::average_opening_stress(int integrated)
 {
   if (!(onset_radius > 0.0)) return;
+  // the list is built right after each re-neighbouring (a no-op on other steps): built
+  // later, it would miss pairs that come within R before the next one, since the skin
+  // bounds the motion since the last re-neighbouring, not since its own build
+  neighbor->build_one(list);
   const int nlocal = atom->nlocal;
   double **x = atom->x;
   double **stress = atom->smd_stress;
@@ -412,7 +416,6 @@ void FixSPHDamage::average_opening_stress(int integrated)
   if (!any_held) return;
   comm->forward_comm(this);
   if (!held) return;
-  neighbor->build_one(list);
 
   const double inv_radius_sq = 1.0 / (onset_radius * onset_radius);
   const int inum = list->inum;
