@@ -61,8 +61,8 @@ enum { POSITION = 0, DEPTH, THROUGH, PER_CRACK };
 ------------------------------------------------------------------------- */
 
 ComputeSPHCracks::ComputeSPHCracks(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), along(0), up(2), bin_width(0.0), threshold(0.5), min_depth(0.0), lo(0.0), hi(0.0),
-    bottom(0.0), top(0.0), ncolumns(0), nrows(0), max_cracks(0), counted_step(-1)
+    Compute(lmp, narg, arg), along(0), up(2), bin_width(0.0), threshold(0.5), min_depth(0.0),
+    lo(0.0), hi(0.0), bottom(0.0), top(0.0), ncolumns(0), nrows(0), max_cracks(0), counted_step(-1)
 {
   if (!atom->style_match("sph/solid"))
     error->all(FLERR, "Compute sph/cracks requires atom_style sph/solid");

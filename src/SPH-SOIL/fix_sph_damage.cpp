@@ -45,7 +45,8 @@ constexpr double MAX_BAND_FACTOR = 100.0;
 // below two spacings the average of the nonlocal onset is over too few particles to differ
 // from the particle's own stress
 constexpr double MIN_ONSET_RADIUS_SPACINGS = 2.0;
-enum { OPENING, VOLUME, NFORWARD };
+// forwarded to ghosts for the nonlocal onset: the opening stress and the volume
+constexpr int NFORWARD = 2;
 enum { DAMAGED = 0, DAMAGED_FRACTION, CRACKED, DISSIPATED, NVALUES };
 }    // namespace
 
@@ -443,9 +444,9 @@ void FixSPHDamage::average_opening_stress(int integrated)
    whether local atom i may start to crack this step
 ------------------------------------------------------------------------- */
 
-bool FixSPHDamage::may_start(int i, double strength) const
+bool FixSPHDamage::may_start(int i) const
 {
-  return !(onset_radius > 0.0) || onset_allowed(atom->damage[i], averaged[i], strength);
+  return !(onset_radius > 0.0) || onset_allowed(atom->damage[i], averaged[i], strength_of(i));
 }
 
 /* ----------------------------------------------------------------------
@@ -470,13 +471,11 @@ template <int DIM> void FixSPHDamage::soften_atoms(int from, int to, int integra
   const int *mask = atom->mask;
   for (int i = from; i < to; i++) {
     if (!(mask[i] & groupbit) || !(mask[i] & integrated)) continue;
-    if (strength_index < 0 && energy_index < 0) {
-      const CrackBand &band = bands[type[i]];
-      if (may_start(i, band.strength())) damage[i] = soften<DIM>(band, stress[i], damage[i]);
-    } else {
-      const CrackBand band = band_of(i);
-      if (may_start(i, band.strength())) damage[i] = soften<DIM>(band, stress[i], damage[i]);
-    }
+    if (!may_start(i)) continue;
+    if (strength_index < 0 && energy_index < 0)
+      damage[i] = soften<DIM>(bands[type[i]], stress[i], damage[i]);
+    else
+      damage[i] = soften<DIM>(band_of(i), stress[i], damage[i]);
   }
 }
 
@@ -494,8 +493,8 @@ void FixSPHDamage::fail_atoms(int from, int to, int integrated)
   const bool planar = domain->dimension == 2;
   for (int i = from; i < to; i++) {
     if (!(mask[i] & groupbit) || !(mask[i] & integrated) || damage[i] >= 1.0) continue;
+    if (!may_start(i)) continue;
     const double strength = strength_of(i);
-    if (!may_start(i, strength)) continue;
     double before[6];
     for (int c = 0; c < 6; c++) before[c] = stress[i][c];
     if (planar ? apply_tensile_failure_2d(stress[i], strength)

@@ -81,7 +81,7 @@ class FixSPHDamage : public Fix {
   SPHSoil::CrackBand band_of(int) const;
   template <int DIM> void soften_atoms(int, int, int);
   void fail_atoms(int, int, int);
-  bool may_start(int i, double strength) const;
+  bool may_start(int i) const;    // the nonlocal onset's gate for local atom i
   void init_nonlocal_onset();
   void count(double *);
 };

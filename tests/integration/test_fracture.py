@@ -186,7 +186,7 @@ BAND_BOTTOM = 0.006    # the band loaded past the strength: y from 6 to 12 mm, t
 ONSET_RADIUS = 0.002
 
 
-def band_damage(dim, nonlocal_radius):
+def band_damage(dim, nonlocal_radius, model=""):
     """Damage after one step of a block whose top 6 mm carry sigma_xx = 1.2 sigma_t and the
     6 mm below 0.5 sigma_t; the y of each particle."""
     from lammps import lammps
@@ -195,7 +195,7 @@ def band_damage(dim, nonlocal_radius):
         dim=dim, lattice="sc" if dim == 3 else "sq", oz=0.5 if dim == 3 else 0.0,
         zrange="0 8" if dim == 3 else "-0.5 0.5",
         mass=1330 * 0.5e-3 ** 3 if dim == 3 else 1330 * 0.5e-3 ** 2,
-        onset=f"nonlocal {nonlocal_radius}" if nonlocal_radius else ""))
+        onset=model + (f" nonlocal {nonlocal_radius}" if nonlocal_radius else "")))
     n = lmp.extract_global("nlocal")
     stress = lmp.numpy.extract_atom("smd_stress", nelem=n, dim=6)
     x = lmp.numpy.extract_atom("x", nelem=n, dim=3)
@@ -208,20 +208,21 @@ def band_damage(dim, nonlocal_radius):
     return y, damage
 
 
+@pytest.mark.parametrize("model", ["", "model brittle"])
 @pytest.mark.parametrize("dim", [2, 3])
-def test_nonlocal_onset_waits_for_a_loaded_volume(dim):
+def test_nonlocal_onset_waits_for_a_loaded_volume(dim, model):
     """Every particle of the band is loaded past its strength. Under the local rule all of
     them start to crack; with the nonlocal onset only those whose whole radius R lies in the
     band (averaged stress 1.2 sigma_t exactly, the free top included: the average is over
     the material there is), and not the band's lowest row, half of whose radius lies in the
-    base at 0.5 sigma_t."""
-    y, local = band_damage(dim, 0.0)
+    base at 0.5 sigma_t. The same for the crack band and for the paper's brittle rule."""
+    y, local = band_damage(dim, 0.0, model)
     band = y > BAND_BOTTOM
     assert np.all(local[band] > 0.0) and np.all(local[~band] == 0.0)
-    y, damage = band_damage(dim, ONSET_RADIUS)
+    y, damage = band_damage(dim, ONSET_RADIUS, model)
     deep = y > BAND_BOTTOM + ONSET_RADIUS
     lowest = band & (y < BAND_BOTTOM + 0.0005)
-    print(f"{dim}D: {np.count_nonzero(damage > 0)} particles start to crack of "
+    print(f"{dim}D {model or 'crack band'}: {np.count_nonzero(damage > 0)} particles start to crack of "
           f"{np.count_nonzero(band)} loaded past the strength; {np.count_nonzero(deep)} lie "
           f"a radius inside the band")
     assert np.all(damage[deep] > 0.0)
