@@ -74,7 +74,7 @@ MoistureTable parse_table(const char *keyword, int &iarg, int narg, char **arg, 
        [evaporation flux E [residual w_r] [region ID] | evaporation transfer k w_air [region ID]]
        [fixed group] [sealed yes|no] [crack_faces yes|no]
        [shrinkage beta w_sl [rule paper|eigenstrain]] [property d_name N w v ...]
-       [control kinetic R [hold N]]
+       [control kinetic R [hold N]] [surface d_name]
 ------------------------------------------------------------------------- */
 
 FixSPHMoisture::FixSPHMoisture(LAMMPS *lmp, int narg, char **arg) :
@@ -85,6 +85,7 @@ FixSPHMoisture::FixSPHMoisture(LAMMPS *lmp, int narg, char **arg) :
     max_hold_updates(DEFAULT_MAX_HOLD_UPDATES), drying_time(0.0), evaporated(0.0),
     held_updates(0.0), done_updates(0.0), holding_for(0), last_ratio(0.0), drying_step_done(-1),
     shrank_this_step(false), surface_area(0.0), stable_step(0.0), field_index(-1),
+    surface_index(-1),
     area_factor(0.0), laplacian_factor(1.0), eta_sq(0.0), pair(nullptr), list(nullptr)
 {
   if (!atom->style_match("sph/solid"))
@@ -209,6 +210,13 @@ FixSPHMoisture::FixSPHMoisture(LAMMPS *lmp, int narg, char **arg) :
           error->all(FLERR, "Fix sph/moisture: property d_{} is given twice", name);
       iarg += 1;
       properties.push_back({name, parse_table("property", iarg, narg, arg, true, lmp), -1});
+    } else if (strcmp(arg[iarg], "surface") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/moisture surface", error);
+      if (!utils::strmatch(arg[iarg + 1], "^d_"))
+        error->all(FLERR, "Fix sph/moisture: surface {} must name a per-atom vector d_name of "
+                   "fix property/atom", arg[iarg + 1]);
+      surface_field = arg[iarg + 1] + 2;
+      iarg += 2;
     } else if (strcmp(arg[iarg], "control") == 0) {
       if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix sph/moisture control", error);
       if (strcmp(arg[iarg + 1], "kinetic") != 0)
@@ -237,6 +245,11 @@ FixSPHMoisture::FixSPHMoisture(LAMMPS *lmp, int narg, char **arg) :
     if (property.name == field)
       error->all(FLERR, "Fix sph/moisture: property d_{} cannot be the water content field",
                  field);
+  if (surface_field == field)
+    error->all(FLERR, "Fix sph/moisture: surface d_{} cannot be the water content field", field);
+  for (const auto &property : properties)
+    if (property.name == surface_field)
+      error->all(FLERR, "Fix sph/moisture: surface d_{} is also a property", surface_field);
 
   restart_global = 1;
   scalar_flag = 1;
@@ -276,6 +289,14 @@ void FixSPHMoisture::init()
       error->all(FLERR, "Fix sph/moisture {}: property d_{} is not a per-atom vector of "
                  "floating-point values (fix property/atom d_{})", id, property.name,
                  property.name);
+  }
+  surface_index = -1;
+  if (!surface_field.empty()) {
+    surface_index = atom->find_custom(surface_field.c_str(), is_double, cols);
+    if (surface_index < 0 || !is_double || cols != 0)
+      error->all(FLERR, "Fix sph/moisture {}: surface d_{} is not a per-atom vector of "
+                 "floating-point values (fix property/atom d_{})", id, surface_field,
+                 surface_field);
   }
 
   // every type of the group needs its diffusivity
@@ -472,6 +493,11 @@ void FixSPHMoisture::dry(bool advance)
   double local_area = 0.0;
   for (int i = 0; i < nlocal; i++)
     if ((mask[i] & groupbit) && !(mask[i] & fixed_groupbit)) local_area += area[i];
+  if (surface_index >= 0) {
+    double *surface = atom->dvector[surface_index];
+    for (int i = 0; i < nlocal; i++)
+      if (mask[i] & groupbit) surface[i] = area[i];
+  }
   MPI_Allreduce(&local_area, &surface_area, 1, MPI_DOUBLE, MPI_SUM, world);
   MPI_Allreduce(&local_stable, &stable_step, 1, MPI_DOUBLE, MPI_MIN, world);
   if (!advance) return;

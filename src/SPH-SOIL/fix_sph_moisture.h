@@ -70,6 +70,7 @@ class FixSPHMoisture : public Fix {
   std::vector<Property> properties;
   double kinetic_ratio;                 // drying holds while KE > ratio SE; 0: never
   int max_hold_updates;                 // at most so many held updates in a row
+  std::string surface_field;            // per-atom vector that receives A_a; empty: none
 
   // state
   double drying_time;                   // elapsed drying time
@@ -86,6 +87,7 @@ class FixSPHMoisture : public Fix {
   double surface_area, stable_step;     // all ranks, at the last update
 
   int field_index;
+  int surface_index;                    // among atom->dvector, set in init(); -1: none
   SPHSoil::CubicSplineKernel kernel;
   double area_factor;                   // 1 / flat_face_colour_sum
   double laplacian_factor;              // laplacian_lattice_factor

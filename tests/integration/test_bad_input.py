@@ -167,6 +167,15 @@ CASES = {
                               r"Fix sph/moisture: field i_w must name a per-atom vector d_name"),
     "moisture field missing": (dict(extra="fix dry all sph/moisture field d_none diffusivity * 1e-8 dt 1"),
                                r"Fix sph/moisture dry: field d_none is not a per-atom vector"),
+    "moisture surface not d_": (dict(extra=WATER + "fix dry all sph/moisture field d_w diffusivity * 1e-8 "
+                                           "dt 1 surface area"),
+                                r"Fix sph/moisture: surface area must name a per-atom vector d_name"),
+    "moisture surface missing": (dict(extra=WATER + "fix dry all sph/moisture field d_w diffusivity * 1e-8 "
+                                            "dt 1 surface d_none"),
+                                 r"Fix sph/moisture dry: surface d_none is not a per-atom vector"),
+    "moisture surface is the field": (dict(extra=WATER + "fix dry all sph/moisture field d_w diffusivity * 1e-8 "
+                                                 "dt 1 surface d_w"),
+                                      r"Fix sph/moisture: surface d_w cannot be the water content field"),
     "moisture without diffusivity": (dict(extra=WATER + "fix dry all sph/moisture field d_w dt 1"),
                                      r"Fix sph/moisture dry: no diffusivity for atom type 1"),
     "moisture negative water": (dict(extra="fix water all property/atom d_w\nset group all d_w -0.1\n"

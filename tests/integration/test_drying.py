@@ -153,6 +153,34 @@ def test_evaporation_through_a_flat_face(lmp_run):
     assert water[0] - water[-1] == pytest.approx(evaporated[-1], rel=1e-9)
 
 
+def test_surface_field_holds_each_particles_share_of_the_face(lmp_run):
+    """surface d_name: each particle's area A_a, the same in every column of the lattice
+    under the flat top, nothing deeper than the kernel's reach, and over the soil the free
+    surface that the fix reports."""
+    script = SLAB.format(height="6e-3", cut="", evaporation="evaporation flux 2e-5 "
+                         "surface d_area")
+    script = script.replace("fix             dry soil",
+                            "fix             area soil property/atom d_area\n"
+                            "fix             dry soil")
+    script = script.replace("run             200", "run             200\n"
+                            "write_dump soil custom area.dump id z d_area "
+                            "modify format float %.17g")
+    lmp_run.script(script)
+    _, _, _, surface = drying_record(lmp_run)
+    d = read_dump(lmp_run.workdir / "area.dump")
+    z, area = d[:, 1], d[:, 2]
+    assert area.sum() == pytest.approx(surface[-1], rel=1e-12)
+    assert area.sum() == pytest.approx(8e-3 * 6e-3, rel=1e-6)
+    # the particles that miss neighbours above the face within 2h = 2.6 spacings: two rows
+    rows = np.rint((6e-3 - 0.5e-3 - z) / 1e-3).astype(int)
+    assert np.all(area[rows >= 2] < 1e-12 * area.max())
+    for r in range(2):
+        layer = area[rows == r]
+        assert layer.size == 48
+        assert np.allclose(layer, layer[0], rtol=1e-9, atol=0.0), (r, layer)
+    assert area[rows == 0][0] > area[rows == 1][0] > 0.0
+
+
 def test_evaporation_by_transfer_to_the_air(lmp_run):
     """evaporation transfer k w_air: the flux k (w - w_air) through the flat top of a layer
     at w = 0.3, and with a large k a surface held near w_air and never below it."""
