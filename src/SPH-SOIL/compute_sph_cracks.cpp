@@ -7,12 +7,13 @@
 // particles and their damage.  The reference configuration is cut into cells: columns of
 // the bin width along the layer's length (all of its width in 3D) and rows of the same
 // height, each centred on a lattice plane of particles.  A cell is cracked when at least
-// `threshold` of its particles are cracked (d >= 0.99).  Per column:
-//   a crack reaches its top when the top cell is cracked, and its depth is the run of
-//   cracked cells down from the top; it runs through when that reaches the bottom;
-//   the base has let go when the bottom cell is cracked or has lifted by a quarter bin.
-// A crack is a run of columns cracked at the top (as deep as `depth` at its deepest); its
-// position is the run's middle.
+// `threshold` of its particles are cracked (as fix sph/damage defines it: under the crack
+// band an opening, the same at any spacing; without the fix d >= 0.99).  Cracked cells that
+// touch, sides or corners, form a cluster: the path of a crack, which may wander from column
+// to column.  A crack is a run of columns whose top cells are cracked; its depth is as far
+// down as its cluster reaches, and it runs through when that is the bottom row; it counts
+// from `depth` on; its position is the run's middle.  The base has let go under a column
+// whose bottom cell is cracked or has lifted by a quarter bin.
 // See doc/compute_sph_cracks.rst for the outputs.
 
 #include "compute_sph_cracks.h"
@@ -20,9 +21,11 @@
 #include "atom.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_sph_damage.h"
 #include "force.h"
 #include "group.h"
 #include "memory.h"
+#include "modify.h"
 #include "pair_sph_solid.h"
 #include "sph_damage.h"
 #include "update.h"
@@ -33,6 +36,7 @@
 
 using namespace LAMMPS_NS;
 using SPHSoil::CRACKED_DAMAGE;
+using SPHSoil::CRACKED_SHARE;
 
 namespace {
 constexpr double BIG = 1.0e300;
@@ -133,7 +137,22 @@ void ComputeSPHCracks::init()
                  "particle spacing is the default");
     bin_width = pair->particle_spacing();
   }
+  damage_fixes.clear();
+  for (auto *fix : modify->get_fix_by_style("^sph/damage$"))
+    damage_fixes.push_back(dynamic_cast<FixSPHDamage *>(fix));
   find_extent();
+}
+
+/* ----------------------------------------------------------------------
+   local atom i is cracked as the fix sph/damage of its group says, or
+   without one by its damage
+------------------------------------------------------------------------- */
+
+bool ComputeSPHCracks::cracked(int i) const
+{
+  for (const auto *fix : damage_fixes)
+    if (atom->mask[i] & fix->groupbit) return fix->cracked(i);
+  return atom->damage[i] >= CRACKED_DAMAGE;
 }
 
 /* ----------------------------------------------------------------------
@@ -163,6 +182,10 @@ void ComputeSPHCracks::find_extent()
   nrows = row_of(top) + 1;
   local_cells.assign(PER_CELL * ncolumns * nrows, 0.0);
   cells.assign(PER_CELL * ncolumns * nrows, 0.0);
+  cluster.assign(ncolumns * nrows, -1);
+  cluster_depth.reserve(ncolumns * nrows);
+  pending.reserve(ncolumns * nrows);
+  positions.reserve(ncolumns);
   const int rows = ncolumns / 2 + 1;
   if (rows != max_cracks) {
     max_cracks = rows;
@@ -198,7 +221,6 @@ void ComputeSPHCracks::count()
 
   double **x = atom->x;
   double **x0 = atom->x0;
-  const double *damage = atom->damage;
   const int *mask = atom->mask;
   const imageint *image = atom->image;
   std::fill(local_cells.begin(), local_cells.end(), 0.0);
@@ -207,15 +229,15 @@ void ComputeSPHCracks::count()
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     local_cracked[0] += 1.0;
-    const bool cracked = damage[i] >= CRACKED_DAMAGE;
-    if (cracked) local_cracked[1] += 1.0;
+    const bool is_cracked = cracked(i);
+    if (is_cracked) local_cracked[1] += 1.0;
     const int c = MIN(ncolumns - 1, column_of(x0[i][along]));
     const int r = MIN(nrows - 1, row_of(x0[i][up]));
     double unwrapped[3];
     domain->unmap(x[i], image[i], unwrapped);
     double *cell = &local_cells[PER_CELL * (c * nrows + r)];
     cell[PARTICLES] += 1.0;
-    if (cracked) cell[CRACKED_PARTICLES] += 1.0;
+    if (is_cracked) cell[CRACKED_PARTICLES] += 1.0;
     cell[UPLIFT] += unwrapped[up] - x0[i][up];
   }
   MPI_Allreduce(local_cells.data(), cells.data(), PER_CELL * ncolumns * nrows, MPI_DOUBLE,
@@ -223,23 +245,19 @@ void ComputeSPHCracks::count()
   MPI_Allreduce(local_cracked, all_cracked, 2, MPI_DOUBLE, MPI_SUM, world);
 
   auto cell = [this](int c, int r) { return &cells[PER_CELL * (c * nrows + r)]; };
-  auto cracked_cell = [this, &cell](int c, int r) {
-    const double *v = cell(c, r);
-    return v[PARTICLES] > 0.0 && v[CRACKED_PARTICLES] >= threshold * v[PARTICLES];
-  };
   auto uplift = [&cell](int c, int r) {
     const double *v = cell(c, r);
     return v[PARTICLES] > 0.0 ? v[UPLIFT] / v[PARTICLES] : 0.0;
   };
-  // depth of the crack of each column: cracked cells down from the top
-  std::vector<int> depth(ncolumns, 0);
   int debonded = 0;
-  for (int c = 0; c < ncolumns; c++) {
-    int r = nrows - 1;
-    while (r >= 0 && cracked_cell(c, r)) r--;
-    depth[c] = nrows - 1 - r;
+  for (int c = 0; c < ncolumns; c++)
     if (cracked_cell(c, 0) || uplift(c, 0) > LIFTED * bin_width) debonded++;
-  }
+  label_clusters();
+  // how deep the crack under the top of column c reaches; 0 where the top is intact
+  auto depth = [this](int c) {
+    const int k = cluster[c * nrows + nrows - 1];
+    return k < 0 ? 0 : cluster_depth[k];
+  };
 
   // cracks: runs of columns cracked at the top, as deep as asked; those reaching an end
   // column do not split the layer.  A run too shallow is no crack, so that counts compare
@@ -247,14 +265,14 @@ void ComputeSPHCracks::count()
   for (int k = 0; k < max_cracks; k++)
     for (int v = 0; v < PER_CRACK; v++) array[k][v] = 0.0;
   int cracks = 0, interior = 0, through = 0;
-  std::vector<double> positions;
+  positions.clear();
   for (int c = 0; c < ncolumns;) {
-    if (depth[c] == 0) {
+    if (depth(c) == 0) {
       c++;
       continue;
     }
     int end = c, deepest = 0;
-    for (; end < ncolumns && depth[end] > 0; end++) deepest = MAX(deepest, depth[end]);
+    for (; end < ncolumns && depth(end) > 0; end++) deepest = MAX(deepest, depth(end));
     // the cells have the bin's height; a small share of it absorbs round-off
     if (deepest * bin_width < min_depth - 1e-9 * bin_width) {
       c = end;
@@ -300,6 +318,50 @@ void ComputeSPHCracks::count()
   vector[GAP_SPREAD] = spread;
   vector[DEBONDED_LENGTH] = debonded * bin_width;
   vector[LONGEST_GAP] = longest;
+}
+
+/* ---------------------------------------------------------------------- */
+
+bool ComputeSPHCracks::cracked_cell(int c, int r) const
+{
+  const double *v = &cells[PER_CELL * (c * nrows + r)];
+  return v[PARTICLES] > 0.0 && v[CRACKED_PARTICLES] >= threshold * v[PARTICLES];
+}
+
+/* ----------------------------------------------------------------------
+   clusters of cracked cells that touch by a side or a corner, each with the
+   number of rows it reaches down from the top row; every rank labels the
+   same summed cells alike
+------------------------------------------------------------------------- */
+
+void ComputeSPHCracks::label_clusters()
+{
+  std::fill(cluster.begin(), cluster.end(), -1);
+  cluster_depth.clear();
+  for (int seed = 0; seed < ncolumns * nrows; seed++) {
+    if (cluster[seed] >= 0 || !cracked_cell(seed / nrows, seed % nrows)) continue;
+    const int label = static_cast<int>(cluster_depth.size());
+    int lowest = nrows - 1;
+    pending.clear();
+    pending.push_back(seed);
+    cluster[seed] = label;
+    while (!pending.empty()) {
+      const int here = pending.back();
+      pending.pop_back();
+      const int c = here / nrows, r = here % nrows;
+      lowest = MIN(lowest, r);
+      for (int dc = -1; dc <= 1; dc++)
+        for (int dr = -1; dr <= 1; dr++) {
+          const int nc = c + dc, nr = r + dr;
+          if (nc < 0 || nc >= ncolumns || nr < 0 || nr >= nrows) continue;
+          const int next = nc * nrows + nr;
+          if (cluster[next] >= 0 || !cracked_cell(nc, nr)) continue;
+          cluster[next] = label;
+          pending.push_back(next);
+        }
+    }
+    cluster_depth.push_back(nrows - lowest);
+  }
 }
 
 /* ---------------------------------------------------------------------- */

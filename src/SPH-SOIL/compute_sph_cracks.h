@@ -38,10 +38,18 @@ class ComputeSPHCracks : public Compute {
   int ncolumns, nrows;    // cells of the reference configuration: columns x rows
   int max_cracks;
   std::vector<double> local_cells, cells;
+  std::vector<int> cluster;               // per cell: its cluster of cracked cells, or -1
+  std::vector<int> cluster_depth;         // per cluster: rows it reaches down from the top
+  std::vector<int> pending;               // cells still to visit while labelling
+  std::vector<double> positions;          // of the cracks counted
+  std::vector<class FixSPHDamage *> damage_fixes;
   bigint counted_step;
 
   void find_extent();
   void count();
+  bool cracked(int) const;
+  bool cracked_cell(int, int) const;
+  void label_clusters();
   int column_of(double) const;
   int row_of(double) const;
 };

@@ -306,6 +306,17 @@ CrackBand FixSPHDamage::band_of(int i) const
   return CrackBand(law, typed.youngs_modulus(), strength_of(i), energy, band_width);
 }
 
+/* ---------------------------------------------------------------------- */
+
+bool FixSPHDamage::cracked(int i) const
+{
+  const double d = atom->damage[i];
+  if (model == Model::BRITTLE) return d >= CRACKED_DAMAGE;
+  if (!(d > 0.0)) return false;
+  const CrackBand band = band_of(i);
+  return band.softened_share(band.history(d)) >= CRACKED_SHARE;
+}
+
 /* ----------------------------------------------------------------------
    tensile strength of local atom i: its own with a strength field
 ------------------------------------------------------------------------- */
@@ -529,7 +540,7 @@ void FixSPHDamage::count(double *totals)
     if (!(atom->mask[i] & groupbit)) continue;
     local[NVALUES] += 1.0;
     if (damage[i] > 0.0) local[DAMAGED] += 1.0;
-    if (damage[i] >= CRACKED_DAMAGE) local[CRACKED] += 1.0;
+    if (cracked(i)) local[CRACKED] += 1.0;
     if (model == Model::SOFTENING && damage[i] > 0.0) {
       const CrackBand band = band_of(i);
       local[DISSIPATED] +=
@@ -554,7 +565,7 @@ double FixSPHDamage::compute_scalar()
 }
 
 /* ----------------------------------------------------------------------
-   1: damaged particles, 2: their fraction, 3: cracked particles (d >= 0.99),
+   1: damaged particles, 2: their fraction, 3: cracked particles (cracked()),
    4: energy dissipated: by the crack band, or under the paper's rule the
    elastic energy its failures took away
 ------------------------------------------------------------------------- */

@@ -49,6 +49,9 @@ class FixSPHDamage : public Fix {
   bool cuts_pairs() const { return cut_pairs; }
   bool stress_is_effective() const { return effective_stress; }
   double strength_of(int) const;    // sigma_t of local atom i, valid after init()
+  // local atom i of the group is cracked: under the paper's rule d >= CRACKED_DAMAGE, under
+  // the crack band its band has lost CRACKED_SHARE of its strength (valid after init())
+  bool cracked(int) const;
 
  private:
   enum class Model { BRITTLE, SOFTENING };

@@ -73,8 +73,13 @@ namespace SPHSoil {
 
   enum class SofteningLaw { LINEAR, EXPONENTIAL };
 
-  // a particle counts as cracked from this damage on (the exponential law never reaches 1)
+  // Under the paper's rule a particle counts as cracked from this damage on.  Under the crack
+  // band the damage of a given opening depends on the band's width (d = 0.99 leaves 9 % of
+  // the strength at dx = 1 mm and 29 % at 0.25 mm for the paper's soil at G_f = 0.02 J/m^2,
+  // 72 % at 1 mm for G_f = 0.5), so there a particle counts as cracked once its band has lost
+  // this share of its strength: the same crack opening at any spacing.
   constexpr double CRACKED_DAMAGE = 0.99;
+  constexpr double CRACKED_SHARE = 0.99;
 
   class CrackBand {
    public:
@@ -135,6 +140,17 @@ namespace SPHSoil {
         kappa = next;
       }
       return kappa;
+    }
+
+    // the share of its strength that a band of history kappa has lost, 1 - sigma / sigma_t
+    // on the monotonic curve: under the linear law the crack's opening over the opening at
+    // which it carries nothing (w / w_c, w_c = 2 G_f / sigma_t), whatever the band's width
+    double softened_share(double kappa) const
+    {
+      if (!(kappa > kappa0)) return 0.0;
+      if (softening == SofteningLaw::LINEAR)
+        return kappa >= scale ? 1.0 : (kappa - kappa0) / (scale - kappa0);
+      return 1.0 - std::exp(-(kappa - kappa0) / scale);
     }
 
     // the uniaxial stress along a monotonic loading to strain eps

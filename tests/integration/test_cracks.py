@@ -19,6 +19,7 @@ set group all sph/rho 1330
 pair_style sph/solid 0.001
 pair_coeff * * 4e6 0.2 1330 4000 0.1
 fix integrate all sph/solid
+{extra}
 compute cracks all sph/cracks {keywords}
 thermo_style custom step c_cracks[*]
 """
@@ -26,17 +27,20 @@ thermo_style custom step c_cracks[*]
 ROWS = 8    # particles through the thickness
 
 
-def measure(dim, columns_and_depths, debonded_columns=(), keywords=""):
+def measure(dim, columns_and_depths, debonded_columns=(), keywords="", cells=(), extra="",
+            damage_value=1.0, fix_cracked=False):
     """Cracks of given depths (rows from the top) in given columns of a 40-column layer,
-    and columns whose bottom row is cracked; returns the compute's vector and array."""
+    columns whose bottom row is cracked, and single cells (column, row from the top), all
+    given the damage damage_value; returns the compute's vector and array, and with
+    fix_cracked the cracked particles that fix sph/damage "damage" of extra counts."""
     from lammps import lammps
     lmp = lammps(cmdargs=["-screen", "none", "-log", "none", "-nocite"])
     if dim == 2:
         text = LAYER.format(dim=2, zb="p", lattice="sq", oz=0.0, ny=ROWS, zrange="-0.5 0.5",
-                            mass=1330e-6, keywords=keywords)
+                            mass=1330e-6, keywords=keywords, extra=extra)
     else:
         text = LAYER.format(dim=3, zb="s", lattice="sc", oz=0.5, ny=5, zrange=f"0 {ROWS}",
-                            mass=1330e-9, keywords=keywords)
+                            mass=1330e-9, keywords=keywords, extra=extra)
     lmp.commands_string(text)
     n = lmp.extract_global("nlocal")
     x = lmp.numpy.extract_atom("x", nelem=n, dim=3)
@@ -45,14 +49,17 @@ def measure(dim, columns_and_depths, debonded_columns=(), keywords=""):
     column = np.rint((x[:, 0] - 0.0005) / 0.001).astype(int)
     row_from_top = ROWS - 1 - np.rint((x[:, up] - 0.0005) / 0.001).astype(int)
     for c, rows in columns_and_depths:
-        damage[(column == c) & (row_from_top < rows)] = 1.0
+        damage[(column == c) & (row_from_top < rows)] = damage_value
     for c in debonded_columns:
-        damage[(column == c) & (row_from_top == ROWS - 1)] = 1.0
+        damage[(column == c) & (row_from_top == ROWS - 1)] = damage_value
+    for c, r in cells:
+        damage[(column == c) & (row_from_top == r)] = damage_value
     lmp.command("run 0")
     vector = np.array([lmp.extract_compute("cracks", 0, 1)[k] for k in range(9)])
     array = lmp.numpy.extract_compute("cracks", 0, 2).copy()
+    counted = lmp.extract_fix("damage", 0, 1, 2) if fix_cracked else None
     lmp.close()
-    return vector, array
+    return (vector, array, counted) if fix_cracked else (vector, array)
 
 
 @pytest.mark.parametrize("dim", [2, 3])
@@ -95,3 +102,43 @@ def test_cracks_shallower_than_the_depth_asked_are_not_counted(dim):
     assert vector[0] == 3
     vector, _ = measure(dim, [(5, 1), (15, 2), (25, 3), (35, ROWS)])
     assert vector[0] == 4
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_a_crack_that_wanders_is_as_deep_as_its_path(dim):
+    """A crack that steps a column sideways every few rows, as cracks do on a lattice: no
+    column is cracked through, but its path of cracked cells (touching by sides or corners)
+    reaches the bottom, so it runs through; beside it a crack 2 rows deep that ends in a
+    branch of 2 more rows, diagonally, is 4 rows deep."""
+    stair = [(10, r) for r in range(3)] + [(11, r) for r in range(3, 6)] + \
+        [(12, r) for r in range(6, ROWS)]
+    branch = [(25, 0), (25, 1), (26, 2), (27, 3)]
+    vector, array = measure(dim, [], cells=stair + branch)
+    assert vector[0] == 2
+    assert vector[4] == 1
+    assert np.allclose(array[:2, 0], [10.5e-3, 25.5e-3], rtol=1e-12)
+    assert np.allclose(array[:2, 1], [1.0, 4 / ROWS])
+    assert np.array_equal(array[:2, 2], [1.0, 0.0])
+    # two cracks that do not touch stay apart, however close: columns 30 and 32
+    vector, _ = measure(dim, [(30, 3), (32, ROWS)])
+    assert vector[0] == 2 and vector[4] == 1
+
+
+@pytest.mark.parametrize("model, counted", [("brittle", 2), ("softening", 1)])
+def test_a_crack_band_is_cracked_once_it_has_lost_its_strength(model, counted):
+    """A through crack at d = 1 counts under both models, one at d = 0.995 only under the
+    paper's rule (d >= 0.99): under the crack band (G_f = 0.1 J/m^2, band 1.7 mm) it still
+    carries 13 % of its strength, 1 - (kappa - kappa_0) / (kappa_f - kappa_0) with
+    kappa = kappa_f kappa_0 / (kappa_f - d (kappa_f - kappa_0)).  Fix sph/damage counts its
+    cracked particles alike."""
+    fix = ("fix damage all sph/damage model brittle" if model == "brittle"
+           else "fix damage all sph/damage energy * 0.1")
+    kappa0, kappa_f = 4000 / 4e6, 2 * 0.1 / 1.7e-3 / 4000
+    kappa = kappa_f * kappa0 / (kappa_f - 0.995 * (kappa_f - kappa0))
+    assert 1 - (kappa - kappa0) / (kappa_f - kappa0) == pytest.approx(0.13, abs=0.01)
+    full, _, full_particles = measure(2, [(10, ROWS)], extra=fix, fix_cracked=True)
+    partial, _, partial_particles = measure(2, [(10, ROWS)], extra=fix, damage_value=0.995,
+                                            fix_cracked=True)
+    assert full[0] == 1 and full_particles == ROWS
+    assert full[0] + partial[0] == counted
+    assert full_particles + partial_particles == counted * ROWS

@@ -102,6 +102,40 @@ TEST(CrackBand, HistoryInvertsTheDamageLaw)
   }
 }
 
+TEST(CrackBand, SoftenedShareIsTheStrengthLostAndTheOpeningOverTheCritical)
+{
+  for (auto law : {SofteningLaw::LINEAR, SofteningLaw::EXPONENTIAL}) {
+    const CrackBand band(law, E, SIGMA_T, 0.5, 1e-3);
+    EXPECT_EQ(band.softened_share(0.5 * band.onset()), 0.0);
+    for (double f : {1.01, 1.5, 3.0, 20.0, 100.0}) {
+      const double kappa = f * band.onset();
+      EXPECT_NEAR(band.softened_share(kappa), 1.0 - band.stress(kappa) / SIGMA_T, 1e-12);
+    }
+  }
+  // linear law: bands of different widths opened by the same w lose the same share, w / w_c,
+  // while their damage differs; the band strains by w / l_c beyond its elastic strain
+  const double gf = 0.02, critical_opening = 2.0 * gf / SIGMA_T;
+  for (double share : {0.3, 0.9, 0.99}) {
+    const double widths[2] = {1e-3, 0.25e-3};
+    double damages[2];
+    for (int k = 0; k < 2; k++) {
+      const double lc = widths[k];
+      const CrackBand band(SofteningLaw::LINEAR, E, SIGMA_T, gf, lc);
+      const double opening = share * critical_opening;
+      // the band's strain: its elastic part at the stress it still carries plus w / l_c
+      const double kappa = (1.0 - share) * band.onset() + opening / lc;
+      EXPECT_NEAR(band.softened_share(kappa), share, 1e-12) << lc;
+      damages[k] = band.damage(kappa);
+    }
+    EXPECT_LT(damages[0], damages[1]) << share;
+  }
+  // the damage that counts as cracked under the paper's rule leaves strength in a band
+  const CrackBand coarse(SofteningLaw::LINEAR, E, SIGMA_T, 0.02, 1e-3);
+  const CrackBand fine(SofteningLaw::LINEAR, E, SIGMA_T, 0.02, 0.25e-3);
+  EXPECT_NEAR(coarse.softened_share(coarse.history(CRACKED_DAMAGE)), 0.91, 0.01);
+  EXPECT_NEAR(fine.softened_share(fine.history(CRACKED_DAMAGE)), 0.71, 0.01);
+}
+
 TEST(CrackBand, SnapBackBeyondTwiceTheCharacteristicLength)
 {
   const double gf = 0.5, lch = CrackBand::characteristic_length(E, SIGMA_T, gf);
