@@ -36,7 +36,6 @@
 
 using namespace LAMMPS_NS;
 using SPHSoil::CRACKED_DAMAGE;
-using SPHSoil::CRACKED_SHARE;
 
 namespace {
 constexpr double BIG = 1.0e300;
@@ -66,7 +65,8 @@ enum { POSITION = 0, DEPTH, THROUGH, PER_CRACK };
 
 ComputeSPHCracks::ComputeSPHCracks(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), along(0), up(2), bin_width(0.0), threshold(0.5), min_depth(0.0),
-    lo(0.0), hi(0.0), bottom(0.0), top(0.0), ncolumns(0), nrows(0), max_cracks(0), counted_step(-1)
+    lo(0.0), hi(0.0), bottom(0.0), top(0.0), ncolumns(0), nrows(0), max_cracks(0), nmax(0),
+    strength_lost(nullptr), counted_step(-1)
 {
   if (!atom->style_match("sph/solid"))
     error->all(FLERR, "Compute sph/cracks requires atom_style sph/solid");
@@ -116,6 +116,9 @@ ComputeSPHCracks::ComputeSPHCracks(LAMMPS *lmp, int narg, char **arg) :
   size_array_rows = 1;
   extarray = 0;
   array = nullptr;
+  // per atom: the share of its strength each particle has lost (1: a crack open through it)
+  peratom_flag = 1;
+  size_peratom_cols = 0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -124,6 +127,7 @@ ComputeSPHCracks::~ComputeSPHCracks()
 {
   delete[] vector;
   memory->destroy(array);
+  memory->destroy(strength_lost);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -153,6 +157,13 @@ bool ComputeSPHCracks::cracked(int i) const
   for (const auto *fix : damage_fixes)
     if (atom->mask[i] & fix->groupbit) return fix->cracked(i);
   return atom->damage[i] >= CRACKED_DAMAGE;
+}
+
+double ComputeSPHCracks::lost_share(int i) const
+{
+  for (const auto *fix : damage_fixes)
+    if (atom->mask[i] & fix->groupbit) return fix->strength_lost(i);
+  return atom->damage[i];
 }
 
 /* ----------------------------------------------------------------------
@@ -378,4 +389,31 @@ void ComputeSPHCracks::compute_array()
 {
   invoked_array = update->ntimestep;
   count();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeSPHCracks::compute_peratom()
+{
+  invoked_peratom = update->ntimestep;
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    memory->destroy(strength_lost);
+    memory->create(strength_lost, nmax, "sph/cracks:strength_lost");
+    vector_atom = strength_lost;
+  }
+  const int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++)
+    strength_lost[i] = mask[i] & groupbit ? lost_share(i) : 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double ComputeSPHCracks::memory_usage()
+{
+  return static_cast<double>(nmax) * sizeof(double) +
+      static_cast<double>(local_cells.capacity() + cells.capacity() + positions.capacity()) *
+      sizeof(double) +
+      static_cast<double>(cluster.capacity() + cluster_depth.capacity() + pending.capacity()) *
+      sizeof(int);
 }

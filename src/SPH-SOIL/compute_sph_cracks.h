@@ -26,6 +26,8 @@ class ComputeSPHCracks : public Compute {
   void init() override;
   void compute_vector() override;
   void compute_array() override;
+  void compute_peratom() override;
+  double memory_usage() override;
 
  private:
   int along;              // axis along the layer's length: 0 or 1
@@ -43,11 +45,14 @@ class ComputeSPHCracks : public Compute {
   std::vector<int> pending;               // cells still to visit while labelling
   std::vector<double> positions;          // of the cracks counted
   std::vector<class FixSPHDamage *> damage_fixes;
+  int nmax;                               // atoms strength_lost has room for
+  double *strength_lost;                  // per atom: the share of its strength it has lost
   bigint counted_step;
 
   void find_extent();
   void count();
   bool cracked(int) const;
+  double lost_share(int) const;
   bool cracked_cell(int, int) const;
   void label_clusters();
   int column_of(double) const;

@@ -308,13 +308,20 @@ CrackBand FixSPHDamage::band_of(int i) const
 
 /* ---------------------------------------------------------------------- */
 
-bool FixSPHDamage::cracked(int i) const
+double FixSPHDamage::strength_lost(int i) const
 {
   const double d = atom->damage[i];
-  if (model == Model::BRITTLE) return d >= CRACKED_DAMAGE;
-  if (!(d > 0.0)) return false;
+  if (model == Model::BRITTLE || !(d > 0.0)) return d;
   const CrackBand band = band_of(i);
-  return band.softened_share(band.history(d)) >= CRACKED_SHARE;
+  return band.softened_share(band.history(d));
+}
+
+/* ---------------------------------------------------------------------- */
+
+bool FixSPHDamage::cracked(int i) const
+{
+  if (model == Model::BRITTLE) return atom->damage[i] >= CRACKED_DAMAGE;
+  return strength_lost(i) >= CRACKED_SHARE;
 }
 
 /* ----------------------------------------------------------------------

@@ -49,8 +49,12 @@ class FixSPHDamage : public Fix {
   bool cuts_pairs() const { return cut_pairs; }
   bool stress_is_effective() const { return effective_stress; }
   double strength_of(int) const;    // sigma_t of local atom i, valid after init()
-  // local atom i of the group is cracked: under the paper's rule d >= CRACKED_DAMAGE, under
-  // the crack band its band has lost CRACKED_SHARE of its strength (valid after init())
+  // the share of its strength local atom i of the group has lost: under the paper's rule its
+  // damage, under the crack band 1 - sigma / sigma_t of its band, its opening over the
+  // critical opening, the same at any spacing (valid after init())
+  double strength_lost(int) const;
+  // it is cracked: under the paper's rule d >= CRACKED_DAMAGE, under the crack band its band
+  // has lost CRACKED_SHARE of its strength
   bool cracked(int) const;
 
  private:

@@ -32,7 +32,8 @@ def measure(dim, columns_and_depths, debonded_columns=(), keywords="", cells=(),
     """Cracks of given depths (rows from the top) in given columns of a 40-column layer,
     columns whose bottom row is cracked, and single cells (column, row from the top), all
     given the damage damage_value; returns the compute's vector and array, and with
-    fix_cracked the cracked particles that fix sph/damage "damage" of extra counts."""
+    fix_cracked the cracked particles that fix sph/damage "damage" of extra counts and the
+    compute's per-atom share of strength lost of the particles given damage."""
     from lammps import lammps
     lmp = lammps(cmdargs=["-screen", "none", "-log", "none", "-nocite"])
     if dim == 2:
@@ -57,9 +58,14 @@ def measure(dim, columns_and_depths, debonded_columns=(), keywords="", cells=(),
     lmp.command("run 0")
     vector = np.array([lmp.extract_compute("cracks", 0, 1)[k] for k in range(9)])
     array = lmp.numpy.extract_compute("cracks", 0, 2).copy()
-    counted = lmp.extract_fix("damage", 0, 1, 2) if fix_cracked else None
+    if not fix_cracked:
+        lmp.close()
+        return vector, array
+    counted = lmp.extract_fix("damage", 0, 1, 2)
+    damaged = damage > 0.0
+    lost = lmp.numpy.extract_compute("cracks", 1, 1)[:n][damaged].copy()
     lmp.close()
-    return (vector, array, counted) if fix_cracked else (vector, array)
+    return vector, array, counted, lost
 
 
 @pytest.mark.parametrize("dim", [2, 3])
@@ -136,9 +142,13 @@ def test_a_crack_band_is_cracked_once_it_has_lost_its_strength(model, counted):
     kappa0, kappa_f = 4000 / 4e6, 2 * 0.1 / 1.7e-3 / 4000
     kappa = kappa_f * kappa0 / (kappa_f - 0.995 * (kappa_f - kappa0))
     assert 1 - (kappa - kappa0) / (kappa_f - kappa0) == pytest.approx(0.13, abs=0.01)
-    full, _, full_particles = measure(2, [(10, ROWS)], extra=fix, fix_cracked=True)
-    partial, _, partial_particles = measure(2, [(10, ROWS)], extra=fix, damage_value=0.995,
-                                            fix_cracked=True)
+    full, _, full_particles, full_lost = measure(2, [(10, ROWS)], extra=fix, fix_cracked=True)
+    partial, _, partial_particles, partial_lost = measure(2, [(10, ROWS)], extra=fix,
+                                                          damage_value=0.995, fix_cracked=True)
     assert full[0] == 1 and full_particles == ROWS
     assert full[0] + partial[0] == counted
     assert full_particles + partial_particles == counted * ROWS
+    # the per-atom output: the share of strength lost, d itself under the paper's rule
+    expected = 0.995 if model == "brittle" else (kappa - kappa0) / (kappa_f - kappa0)
+    assert full_lost.size == ROWS and np.all(full_lost == 1.0)
+    assert np.allclose(partial_lost, expected, rtol=1e-9), (partial_lost, expected)
