@@ -141,10 +141,20 @@ void ComputeSPHCracks::init()
                  "particle spacing is the default");
     bin_width = pair->particle_spacing();
   }
+  find_extent();
+}
+
+/* ----------------------------------------------------------------------
+   the fixes sph/damage that say which particles are cracked, looked up at
+   each invocation: the library interface may invoke the compute after an
+   unfix without a new init()
+------------------------------------------------------------------------- */
+
+void ComputeSPHCracks::find_damage_fixes()
+{
   damage_fixes.clear();
   for (auto *fix : modify->get_fix_by_style("^sph/damage$"))
     damage_fixes.push_back(dynamic_cast<FixSPHDamage *>(fix));
-  find_extent();
 }
 
 /* ----------------------------------------------------------------------
@@ -229,6 +239,7 @@ void ComputeSPHCracks::count()
 {
   if (counted_step == update->ntimestep) return;
   counted_step = update->ntimestep;
+  find_damage_fixes();
 
   double **x = atom->x;
   double **x0 = atom->x0;
@@ -402,6 +413,7 @@ void ComputeSPHCracks::compute_peratom()
     memory->create(strength_lost, nmax, "sph/cracks:strength_lost");
     vector_atom = strength_lost;
   }
+  find_damage_fixes();
   const int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++)
     strength_lost[i] = mask[i] & groupbit ? lost_share(i) : 0.0;
@@ -411,7 +423,7 @@ void ComputeSPHCracks::compute_peratom()
 
 double ComputeSPHCracks::memory_usage()
 {
-  return static_cast<double>(nmax) * sizeof(double) +
+  return static_cast<double>(nmax + max_cracks * PER_CRACK) * sizeof(double) +
       static_cast<double>(local_cells.capacity() + cells.capacity() + positions.capacity()) *
       sizeof(double) +
       static_cast<double>(cluster.capacity() + cluster_depth.capacity() + pending.capacity()) *

@@ -55,6 +55,7 @@ class ComputeSPHCracks : public Compute {
   double lost_share(int) const;
   bool cracked_cell(int, int) const;
   void label_clusters();
+  void find_damage_fixes();
   int column_of(double) const;
   int row_of(double) const;
 };

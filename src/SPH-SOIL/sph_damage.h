@@ -74,10 +74,11 @@ namespace SPHSoil {
   enum class SofteningLaw { LINEAR, EXPONENTIAL };
 
   // Under the paper's rule a particle counts as cracked from this damage on.  Under the crack
-  // band the damage of a given opening depends on the band's width (d = 0.99 leaves 9 % of
-  // the strength at dx = 1 mm and 29 % at 0.25 mm for the paper's soil at G_f = 0.02 J/m^2,
-  // 72 % at 1 mm for G_f = 0.5), so there a particle counts as cracked once its band has lost
-  // this share of its strength: the same crack opening at any spacing.
+  // band the damage of a given opening depends on the band's width (with the default band of
+  // 1.7 dx, d = 0.99 leaves 6 % of the strength at dx = 1 mm and 19 % at 0.25 mm for the
+  // paper's soil at G_f = 0.02 J/m^2, 60 % at 1 mm for G_f = 0.5), so there a particle counts
+  // as cracked once its band has lost this share of its strength: under the linear law the
+  // same crack opening at any spacing.
   constexpr double CRACKED_DAMAGE = 0.99;
   constexpr double CRACKED_SHARE = 0.99;
 
@@ -128,6 +129,8 @@ namespace SPHSoil {
       if (!(d > 0.0)) return kappa0;
       if (softening == SofteningLaw::LINEAR)
         return d >= 1.0 ? scale : scale * kappa0 / (scale - d * (scale - kappa0));
+      // the exponential law reaches d = 1 only in round-off, at a strain beyond any other
+      if (d >= 1.0) return HUGE_VAL;
       // exponential: solve kappa0 / kappa exp(-(kappa - kappa0) / eps_s) = 1 - d by Newton's
       // method on its logarithm, which is convex and decreasing in kappa
       const double target = std::log(1.0 - d);
@@ -143,8 +146,9 @@ namespace SPHSoil {
     }
 
     // the share of its strength that a band of history kappa has lost, 1 - sigma / sigma_t
-    // on the monotonic curve: under the linear law the crack's opening over the opening at
-    // which it carries nothing (w / w_c, w_c = 2 G_f / sigma_t), whatever the band's width
+    // on the monotonic curve: under the linear law the largest opening the crack has reached
+    // over the opening at which it carries nothing (w / w_c, w_c = 2 G_f / sigma_t), whatever
+    // the band's width
     double softened_share(double kappa) const
     {
       if (!(kappa > kappa0)) return 0.0;
@@ -161,6 +165,7 @@ namespace SPHSoil {
     double dissipated(double kappa) const
     {
       if (!(kappa > kappa0)) return 0.0;
+      if (std::isinf(kappa)) return energy_density;
       double work;
       if (softening == SofteningLaw::LINEAR) {
         if (kappa >= scale) return energy_density;

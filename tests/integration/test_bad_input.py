@@ -176,6 +176,9 @@ CASES = {
     "moisture surface is the field": (dict(extra=WATER + "fix dry all sph/moisture field d_w diffusivity * 1e-8 "
                                                  "dt 1 surface d_w"),
                                       r"Fix sph/moisture: surface d_w cannot be the water content field"),
+    "moisture surface is a property": (dict(extra=WATER + "fix dry all sph/moisture field d_w diffusivity * 1e-8 "
+                                                  "dt 1 property d_a 1 0.1 1.0 surface d_a"),
+                                       r"Fix sph/moisture: surface d_a is also a property"),
     "moisture without diffusivity": (dict(extra=WATER + "fix dry all sph/moisture field d_w dt 1"),
                                      r"Fix sph/moisture dry: no diffusivity for atom type 1"),
     "moisture negative water": (dict(extra="fix water all property/atom d_w\nset group all d_w -0.1\n"

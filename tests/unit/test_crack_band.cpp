@@ -129,6 +129,15 @@ TEST(CrackBand, SoftenedShareIsTheStrengthLostAndTheOpeningOverTheCritical)
     }
     EXPECT_LT(damages[0], damages[1]) << share;
   }
+  // a band fully failed (d = 1, which the exponential law reaches in round-off) has lost all
+  // its strength and dissipated its whole g_f
+  for (auto law : {SofteningLaw::LINEAR, SofteningLaw::EXPONENTIAL}) {
+    const CrackBand band(law, E, SIGMA_T, 0.02, 1.7e-3);
+    EXPECT_EQ(band.softened_share(band.history(1.0)), 1.0);
+    EXPECT_DOUBLE_EQ(band.dissipated(band.history(1.0)), band.energy_per_volume());
+  }
+  const CrackBand exponential(SofteningLaw::EXPONENTIAL, E, SIGMA_T, 0.02, 1.7e-3);
+  EXPECT_EQ(exponential.damage(0.2), 1.0);    // d = 1 in double precision at kappa = 0.2
   // the damage that counts as cracked under the paper's rule leaves strength in a band
   const CrackBand coarse(SofteningLaw::LINEAR, E, SIGMA_T, 0.02, 1e-3);
   const CrackBand fine(SofteningLaw::LINEAR, E, SIGMA_T, 0.02, 0.25e-3);
