@@ -59,7 +59,8 @@ def main():
             sys.exit(f"paths.py: {folder}/soil.dump is a 3D run; it draws 2D sections only")
         x, y = atoms["x"], atoms["y"]
         inside = (x > args.start) & (x < args.end)
-        size = 40.0 * (dx / 1e-3) ** 2 * (0.04 / (args.end - args.start)) ** 2
+        # a square marker one spacing wide: each strip is about 6 inches of 72 points
+        size = (dx * 6.0 * 72.0 / (args.end - args.start)) ** 2
         fields = ((atoms["c_cracks"], "share of strength lost", "viridis"),
                   (atoms["d_area"] / dx, "free surface / dx", "magma"))
         for ax, (values, title, colours) in zip(row, fields):
