@@ -6,9 +6,10 @@
 // Crack measures of a drying layer, from the reference (initial) positions x0 of its
 // particles and their damage.  The reference configuration is cut into cells: columns of
 // the bin width along the layer's length (all of its width in 3D) and rows of the same
-// height, each centred on a lattice plane of particles.  A cell is cracked when at least
-// `threshold` of its particles are cracked (as fix sph/damage defines it: under the crack
-// band an opening, the same at any spacing; without the fix d >= 0.99).  Cracked cells that
+// height, each centred on a lattice plane of particles.  A particle is cracked once it has
+// lost `open` of its strength (fix sph/damage's strength_lost: under the crack band's linear
+// law an opening, the same at any spacing; under the paper's rule or without the fix its
+// damage), a cell once at least `threshold` of its particles are.  Cracked cells that
 // touch, sides or corners, form a cluster: the path of a crack, which may wander from column
 // to column.  A crack is a run of columns whose top cells are cracked; its depth is as far
 // down as its cluster reaches, and it runs through when that is the bottom row; it counts
@@ -35,7 +36,6 @@
 #include <cstring>
 
 using namespace LAMMPS_NS;
-using SPHSoil::CRACKED_DAMAGE;
 
 namespace {
 constexpr double BIG = 1.0e300;
@@ -60,11 +60,12 @@ enum { POSITION = 0, DEPTH, THROUGH, PER_CRACK };
 }    // namespace
 
 /* ----------------------------------------------------------------------
-   compute ID group sph/cracks [axis x|y] [bin width] [threshold f] [depth d]
+   compute ID group sph/cracks [axis x|y] [bin width] [threshold f] [open s] [depth d]
 ------------------------------------------------------------------------- */
 
 ComputeSPHCracks::ComputeSPHCracks(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), along(0), up(2), bin_width(0.0), threshold(0.5), min_depth(0.0),
+    Compute(lmp, narg, arg), along(0), up(2), bin_width(0.0), threshold(0.5),
+    open_share(SPHSoil::CRACKED_SHARE), min_depth(0.0),
     lo(0.0), hi(0.0), bottom(0.0), top(0.0), ncolumns(0), nrows(0), max_cracks(0), nmax(0),
     strength_lost(nullptr), counted_step(-1)
 {
@@ -93,6 +94,12 @@ ComputeSPHCracks::ComputeSPHCracks(LAMMPS *lmp, int narg, char **arg) :
       threshold = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(threshold > 0.0 && threshold <= 1.0))
         error->all(FLERR, "Compute sph/cracks: threshold {} must lie in (0, 1]", arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "open") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "compute sph/cracks open", error);
+      open_share = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(open_share > 0.0 && open_share <= 1.0))
+        error->all(FLERR, "Compute sph/cracks: open {} must lie in (0, 1]", arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "depth") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "compute sph/cracks depth", error);
@@ -158,16 +165,9 @@ void ComputeSPHCracks::find_damage_fixes()
 }
 
 /* ----------------------------------------------------------------------
-   local atom i is cracked as the fix sph/damage of its group says, or
-   without one by its damage
+   the share of its strength local atom i has lost, as the fix sph/damage of
+   its group says, or without one its damage
 ------------------------------------------------------------------------- */
-
-bool ComputeSPHCracks::cracked(int i) const
-{
-  for (const auto *fix : damage_fixes)
-    if (atom->mask[i] & fix->groupbit) return fix->cracked(i);
-  return atom->damage[i] >= CRACKED_DAMAGE;
-}
 
 double ComputeSPHCracks::lost_share(int i) const
 {
@@ -251,7 +251,7 @@ void ComputeSPHCracks::count()
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     local_cracked[0] += 1.0;
-    const bool is_cracked = cracked(i);
+    const bool is_cracked = lost_share(i) >= open_share;
     if (is_cracked) local_cracked[1] += 1.0;
     const int c = MIN(ncolumns - 1, column_of(x0[i][along]));
     const int r = MIN(nrows - 1, row_of(x0[i][up]));

@@ -33,7 +33,8 @@ class ComputeSPHCracks : public Compute {
   int along;              // axis along the layer's length: 0 or 1
   int up;                 // vertical axis: z in 3D, y in 2D
   double bin_width;       // 0: the pair style's particle spacing
-  double threshold;       // damaged share of a cell's particles that makes it cracked
+  double threshold;       // cracked share of a cell's particles that makes it cracked
+  double open_share;      // share of its strength lost that makes a particle cracked
   double min_depth;       // a run of columns cracked at the top is a crack from this depth
   double lo, hi;          // reference extent of the group along the length
   double bottom, top;     // and in height
@@ -51,7 +52,6 @@ class ComputeSPHCracks : public Compute {
 
   void find_extent();
   void count();
-  bool cracked(int) const;
   double lost_share(int) const;
   bool cracked_cell(int, int) const;
   void label_clusters();

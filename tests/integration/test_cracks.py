@@ -152,3 +152,8 @@ def test_a_crack_band_is_cracked_once_it_has_lost_its_strength(model, counted):
     expected = 0.995 if model == "brittle" else (kappa - kappa0) / (kappa_f - kappa0)
     assert full_lost.size == ROWS and np.all(full_lost == 1.0)
     assert np.allclose(partial_lost, expected, rtol=1e-9), (partial_lost, expected)
+    # open s: cracked from a share s of the strength lost, on both sides of the band's 0.87
+    for share, count in ((0.85, 1), (0.9, counted - 1)):
+        vector, _ = measure(2, [(10, ROWS)], extra=fix, damage_value=0.995,
+                            keywords=f"open {share}")
+        assert vector[0] == count, (share, vector[0])

@@ -303,7 +303,9 @@ STYLES = {
                 ("x", Word("axis", "x", "y")),
                 ("bin", Keyword("bin")), ("0.002", Real("bin width", lo=0.0)),
                 ("threshold", Keyword("threshold")),
-                ("0.5", Real("threshold", 0.0, 1.0, True, False))]),
+                ("0.5", Real("threshold", 0.0, 1.0, True, False)),
+                ("open", Keyword("open")), ("0.9", Real("open", 0.0, 1.0, True, False)),
+                ("depth", Keyword("depth")), ("1e-3", Real("depth", lo=0.0, lo_open=False))]),
 }
 
 def variants(style):
