@@ -65,7 +65,7 @@ run "${mpi[@]}" "${lmp[@]}" -in "$ex/desiccation/in.desiccation2d" -var dx 1e-3 
 run "${lmp[@]}" -in "$ex/drying/in.drying" -var h 0.004 -var hours 1 -var every 5 -var dumps no
 run "${mpi[@]}" "${lmp[@]}" -in "$ex/drying/in.drying" -var h 0.004 -var hours 1 -var every 5 -var dumps no
 run "${lmp[@]}" -in "$ex/drying/in.drying" -var h 0.004 -var hours 1 -var every 5 -var dumps no -var nonlocal 3.2e-3
-run "${mpi[@]}" "${lmp[@]}" -in "$ex/drying/in.drying" -var h 0.004 -var hours 1 -var every 5 -var dumps no -var nonlocal 3.2e-3
+run "${mpi[@]}" "${lmp[@]}" -in "$ex/drying/in.drying" -var h 0.004 -var hours 1 -var every 5 -var dumps yes -var nonlocal 3.2e-3
 run "${lmp[@]}" -in "$ex/plate/in.plate" $small -var periods 0.02
 run "${lmp[@]}" -in "$ex/plate/in.plate" $small -var periods 0.01 -var dim 3 -var clamp rigid
 run "${lmp[@]}" -sf omp -pk omp 2 -in "$ex/plate/in.plate" $small -var periods 0.02
