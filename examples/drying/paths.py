@@ -21,16 +21,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt    # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
-from sphsoil.lammps_output import dump_frames    # noqa: E402
-
-
-def last_frame(path):
-    frame = None
-    for frame in dump_frames(path):
-        pass
-    if frame is None:
-        sys.exit(f"paths.py: {path} holds no frame")
-    return frame
+from sphsoil.lammps_output import last_frame    # noqa: E402
 
 
 def main():
@@ -51,7 +42,10 @@ def main():
 
     fig, axes = plt.subplots(len(runs), 2, figsize=(14, 1.6 * len(runs) + 0.6), squeeze=False)
     for (label, folder, dx), row in zip(runs, axes):
-        step, _, atoms = last_frame(folder / "soil.dump")
+        try:
+            _, _, atoms = last_frame(folder / "soil.dump")
+        except (OSError, ValueError) as problem:
+            sys.exit(f"paths.py: {problem}")
         for name in ("c_cracks", "d_area"):
             if name not in atoms:
                 sys.exit(f"paths.py: {folder}/soil.dump has no column {name}")

@@ -316,13 +316,6 @@ double FixSPHDamage::strength_lost(int i) const
   return band.softened_share(band.history(d));
 }
 
-/* ---------------------------------------------------------------------- */
-
-bool FixSPHDamage::cracked(int i) const
-{
-  if (model == Model::BRITTLE) return atom->damage[i] >= CRACKED_DAMAGE;
-  return strength_lost(i) >= CRACKED_SHARE;
-}
 
 /* ----------------------------------------------------------------------
    tensile strength of local atom i: its own with a strength field
@@ -546,13 +539,17 @@ void FixSPHDamage::count(double *totals)
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
     local[NVALUES] += 1.0;
-    if (damage[i] > 0.0) local[DAMAGED] += 1.0;
-    if (cracked(i)) local[CRACKED] += 1.0;
-    if (model == Model::SOFTENING && damage[i] > 0.0) {
-      const CrackBand band = band_of(i);
-      local[DISSIPATED] +=
-          atom->rmass[i] / atom->rho[i] * band.dissipated(band.history(damage[i]));
+    if (!(damage[i] > 0.0)) continue;
+    local[DAMAGED] += 1.0;
+    if (model == Model::BRITTLE) {
+      if (damage[i] >= CRACKED_SHARE) local[CRACKED] += 1.0;
+      continue;
     }
+    // the band's history once, for both its cracked state and its dissipation
+    const CrackBand band = band_of(i);
+    const double kappa = band.history(damage[i]);
+    if (band.softened_share(kappa) >= CRACKED_SHARE) local[CRACKED] += 1.0;
+    local[DISSIPATED] += atom->rmass[i] / atom->rho[i] * band.dissipated(kappa);
   }
   if (model == Model::BRITTLE) local[DISSIPATED] = released;
   MPI_Allreduce(local, all, NVALUES + 1, MPI_DOUBLE, MPI_SUM, world);
@@ -572,7 +569,8 @@ double FixSPHDamage::compute_scalar()
 }
 
 /* ----------------------------------------------------------------------
-   1: damaged particles, 2: their fraction, 3: cracked particles (cracked()),
+   1: damaged particles, 2: their fraction, 3: cracked particles (those that
+   have lost CRACKED_SHARE of their strength, strength_lost()),
    4: energy dissipated: by the crack band, or under the paper's rule the
    elastic energy its failures took away
 ------------------------------------------------------------------------- */

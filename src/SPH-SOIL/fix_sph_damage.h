@@ -53,9 +53,6 @@ class FixSPHDamage : public Fix {
   // damage, under the crack band 1 - sigma / sigma_t of its band, its opening over the
   // critical opening, the same at any spacing (valid after init())
   double strength_lost(int) const;
-  // it is cracked: under the paper's rule d >= CRACKED_DAMAGE, under the crack band its band
-  // has lost CRACKED_SHARE of its strength
-  bool cracked(int) const;
 
  private:
   enum class Model { BRITTLE, SOFTENING };

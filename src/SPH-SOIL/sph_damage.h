@@ -73,13 +73,12 @@ namespace SPHSoil {
 
   enum class SofteningLaw { LINEAR, EXPONENTIAL };
 
-  // Under the paper's rule a particle counts as cracked from this damage on.  Under the crack
-  // band the damage of a given opening depends on the band's width (with the default band of
-  // 1.7 dx, d = 0.99 leaves 6 % of the strength at dx = 1 mm and 19 % at 0.25 mm for the
-  // paper's soil at G_f = 0.02 J/m^2, 60 % at 1 mm for G_f = 0.5), so there a particle counts
-  // as cracked once its band has lost this share of its strength: under the linear law the
-  // same crack opening at any spacing.
-  constexpr double CRACKED_DAMAGE = 0.99;
+  // A particle counts as cracked once it has lost this share of its strength: under the
+  // paper's rule its damage, under the crack band 1 - sigma / sigma_t of its band
+  // (CrackBand::softened_share), under the linear law the same crack opening at any spacing.
+  // The crack band's damage is not: with the default band of 1.7 dx, d = 0.99 leaves 6 % of
+  // the strength at dx = 1 mm and 19 % at 0.25 mm for the paper's soil at G_f = 0.02 J/m^2,
+  // 60 % at 1 mm for G_f = 0.5.
   constexpr double CRACKED_SHARE = 0.99;
 
   class CrackBand {

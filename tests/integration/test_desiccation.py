@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from conftest import EXAMPLES
-from sphsoil.lammps_output import dump_frames, thermo_runs
+from sphsoil.lammps_output import last_frame, thermo_runs
 
 E, NU, SIGMA_T = 4.0e6, 0.2, 4.0e3    # the paper's soil (Table 1)
 LAYER = EXAMPLES / "layer" / "in.layer"
@@ -18,15 +18,11 @@ IN_PLANE = {"paper": E * (1 - 2 * NU) / (1 - NU), "eigenstrain": E / (1 - NU)}
 FIRST_DAMAGE = {rule: SIGMA_T / modulus for rule, modulus in IN_PLANE.items()}
 
 
-def last_frame(path):
-    return list(dump_frames(path))[-1][2]
-
-
 @pytest.mark.parametrize("rule", ["paper", "eigenstrain"])
 def test_bonded_layer_stress(lmp_run, rule):
     strain = 1e-3
     lmp_run(LAYER, variables={"rule": rule, "damage": "no", "strain": strain})
-    d = last_frame(lmp_run.workdir / "layer.dump")
+    _, _, d = last_frame(lmp_run.workdir / "layer.dump")
     heights = np.unique(d["c_props[7]"])
     middle = np.abs(d["c_props[7]"] - 0.5 * (heights[0] + heights[-1])) <= 0.5e-3 + 1e-9
     expected = IN_PLANE[rule] * strain
@@ -60,7 +56,7 @@ def test_bar_breaks_in_one_band_at_the_strength(lmp_run):
     print(f"peak stress {stress[peak]:.1f} Pa at elongation {thermo['v_elong'][peak]:.3e} m")
     assert stress[peak] == pytest.approx(SIGMA_T, rel=0.05)
     assert abs(stress[-1]) < 0.1 * stress[peak]    # unloaded after the break
-    d = last_frame(lmp_run.workdir / "bar.dump")
+    _, _, d = last_frame(lmp_run.workdir / "bar.dump")
     broken = d["c_props[2]"][d["c_props[1]"] > 0]
     print(f"{len(broken)} damaged particles between x0 = {broken.min():.4f} and {broken.max():.4f} m")
     assert len(broken) >= 16    # at least one full cross-section of 4 x 4
@@ -76,7 +72,7 @@ MOULD_TEST = {"ramp": 0.02, "settle": 0.005, "strain": 0.02, "images": "no", "mo
 def mould_2d(lmp_run, h, nprocs=1):
     lmp_run(MOULD_2D, variables=dict(MOULD_TEST, h=h), nprocs=nprocs)
     last = np.loadtxt(lmp_run.workdir / "cracks.dat")[-1]
-    d = last_frame(lmp_run.workdir / "soil.dump")
+    _, _, d = last_frame(lmp_run.workdir / "soil.dump")
     return {"cracks": last[2], "spacing": last[3], "damaged": last[4], "uplift": last[5],
             "lowest": d["y"].min()}
 
@@ -108,7 +104,7 @@ def test_mould_3d_coarse(lmp_run):
     through the base."""
     lmp_run(MOULD_3D, variables=MOULD_TEST, nprocs=2)
     last = np.loadtxt(lmp_run.workdir / "cracks.dat")[-1]
-    d = last_frame(lmp_run.workdir / "soil.dump")
+    _, _, d = last_frame(lmp_run.workdir / "soil.dump")
     print(f"3D h = 4 mm: cracks {last[2]:.0f}, spacing {last[3]:.4f} m, damaged {last[4]:.3f}, "
           f"uplift {last[5]:.3e} m, lowest particle z {d['z'].min():.3e} m")
     assert last[2] >= 3
@@ -122,7 +118,7 @@ def test_base_holds_the_layer_without_slip(lmp_run):
     lmp_run(MOULD_3D, variables={"ramp": 0.005, "settle": 0.002, "strain": 0.005,
                                  "images": "no", "model": "none", "control": 0, "damping": 0,
                                  "gravity": "no"})
-    d = last_frame(lmp_run.workdir / "soil.dump")
+    _, _, d = last_frame(lmp_run.workdir / "soil.dump")
     z0, shift = d["c_props[7]"], d["x"] - d["c_props[5]"]
     bottom, top = z0 <= z0.min() + 1e-9, z0 >= z0.max() - 1e-9
     ratio = np.abs(shift[bottom]).mean() / np.abs(shift[top]).mean()

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from conftest import EXAMPLES
-from sphsoil.lammps_output import dump_frames, thermo_runs
+from sphsoil.lammps_output import last_frame, thermo_runs
 
 # the commands every 2D test input starts with
 SETUP_2D = """units           si
@@ -58,7 +58,7 @@ def series(z, t, length, diffusivity, w0, ws, terms=400):
 
 def read_dump(path):
     """The last frame of a text dump, its columns side by side."""
-    _, _, columns = list(dump_frames(path))[-1]
+    _, _, columns = last_frame(path)
     return np.column_stack(list(columns.values()))
 
 
@@ -382,7 +382,7 @@ def test_the_drying_mould_cracks_from_the_top_down(lmp_run):
     formed: under the uniform ramp the restrained bottom row fails first (doc/desiccation.md);
     dried from its surface, the layer cracks from the top, and the bottom row holds."""
     lmp_run(EXAMPLES / "drying" / "in.drying", variables={"hours": 0.6})
-    _, _, atoms = list(dump_frames(lmp_run.workdir / "soil.dump"))[-1]
+    _, _, atoms = last_frame(lmp_run.workdir / "soil.dump")
     y0, damage, water = atoms["c_props[5]"], atoms["c_props[1]"], atoms["d_w"]
     cracked = damage > 0.5
     assert cracked.sum() > 50

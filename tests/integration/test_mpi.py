@@ -4,7 +4,7 @@ the same elastic run, and the same crack band run (damage, and cracks that cut p
 import numpy as np
 import pytest
 
-from sphsoil.lammps_output import dump_frames
+from sphsoil.lammps_output import last_frame
 
 INPUT = """
 # a 3D block on a virtual-particle base, set moving by a smooth velocity field
@@ -52,8 +52,7 @@ def final_state(lmp_run, nprocs, newton, correction, grid="* * *", extra_args=()
                    variables={"newton": newton, "correction": correction,
                               "px": px, "py": py, "pz": pz}, nprocs=nprocs,
                    extra_args=extra_args)
-    frames = list(dump_frames(lmp_run.workdir / "final.dump"))
-    step, _, data = frames[-1]
+    step, _, data = last_frame(lmp_run.workdir / "final.dump")
     assert step == 200
     # atom IDs depend on how create_atoms split the lattice among ranks: match particles by
     # their reference positions instead

@@ -138,11 +138,12 @@ TEST(CrackBand, SoftenedShareIsTheStrengthLostAndTheOpeningOverTheCritical)
   }
   const CrackBand exponential(SofteningLaw::EXPONENTIAL, E, SIGMA_T, 0.02, 1.7e-3);
   EXPECT_EQ(exponential.damage(0.2), 1.0);    // d = 1 in double precision at kappa = 0.2
-  // the damage that counts as cracked under the paper's rule leaves strength in a band
+  // the damage that counts as cracked under the paper's rule, d = 0.99, leaves strength in a
+  // band (a band as wide as dx here)
   const CrackBand coarse(SofteningLaw::LINEAR, E, SIGMA_T, 0.02, 1e-3);
   const CrackBand fine(SofteningLaw::LINEAR, E, SIGMA_T, 0.02, 0.25e-3);
-  EXPECT_NEAR(coarse.softened_share(coarse.history(CRACKED_DAMAGE)), 0.91, 0.01);
-  EXPECT_NEAR(fine.softened_share(fine.history(CRACKED_DAMAGE)), 0.71, 0.01);
+  EXPECT_NEAR(coarse.softened_share(coarse.history(0.99)), 0.91, 0.01);
+  EXPECT_NEAR(fine.softened_share(fine.history(0.99)), 0.71, 0.01);
 }
 
 TEST(CrackBand, SnapBackBeyondTwiceTheCharacteristicLength)

@@ -41,6 +41,17 @@ def dump_frames(path):
             yield step, box, {c: data[:, k] for k, c in enumerate(columns)}
 
 
+def last_frame(path):
+    """The last frame of a 'dump custom' text file, (step, box, {column: array}), holding
+    one frame at a time; ValueError when it has none."""
+    frame = None
+    for frame in dump_frames(path):
+        pass
+    if frame is None:
+        raise ValueError(f"{path} holds no frame")
+    return frame
+
+
 def loop_times(log_path):
     """Wall-clock 'Loop time' of each run in a log file, in seconds."""
     times = []
