@@ -57,8 +57,6 @@ constexpr int GRADIENT = 0, NGRADIENT = 9, MOMENT = 9;
 static_assert(MOMENT + 6 == PairSPHSolid::NFIRST_PASS, "the first pass's row: gradient, moment");
 constexpr int NSCRATCH =
     PairSPHSolid::NFIRST_PASS > NTERMS ? PairSPHSolid::NFIRST_PASS : NTERMS;
-// the gradient of the cut field and the largest cut among the neighbours (sph_crack.h)
-constexpr int NCRACK_FIELD = 4, CRACK_LARGEST = 3;
 constexpr int PAIR_BLOCK = 16;    // neighbours computed together in one SIMD loop
 constexpr double VISCOSITY_GUARD = 0.01;    // Monaghan's 0.01 h^2 against coincident pairs
 // below h = dp the support holds only nearest neighbours; far above it the cubic spline
@@ -82,7 +80,7 @@ PairSPHSolid::PairSPHSolid(LAMMPS *lmp) :
     scratch(nullptr), volume(nullptr),
     moments_current(0), scratch_holds(SCRATCH_EMPTY), last_gradient_step(-1), crack_flag(0),
     crack_active(0), effective_stress_flag(0), crack_cut(nullptr), crack_field(nullptr),
-    crack_zone(nullptr), comm_stage(COMM_TERMS),
+    crack_zone(nullptr), crack_field_step(-1), comm_stage(COMM_TERMS),
     wall_groupbits(0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_sph_soil);
@@ -488,6 +486,7 @@ void PairSPHSolid::grow_atom_arrays()
     memory->destroy(crack_field);
     memory->destroy(crack_zone);
     memory->destroy(crack_cut);
+    crack_field_step = -1;
     memory->create(scratch, nmax, NSCRATCH, "pair:scratch");
     memory->create(volume, nmax, "pair:volume");
     if (crack_flag) {
@@ -557,9 +556,11 @@ void PairSPHSolid::compute_velocity_gradient()
   const int newton_pair = force->newton_pair;
 
   for (int i = 0; i < nall; i++) volume[i] = rmass[i] / rho[i];
-  // the cracks of the damage the step starts from (ghosts hold it since the last force pass)
+  // the cracks of the damage the step starts from: the last force pass saw that damage
+  // and stress, and its crack field serves while the atoms and ghosts are the same ones
+  // (the positions have moved by one step since, far less than a particle)
   crack_active = crack_flag && any_damage();
-  if (crack_active) {
+  if (crack_active && !crack_field_current()) {
     update_crack_cuts(0, nlocal);
     comm_stage = COMM_CUTS;
     comm->forward_comm(this);
@@ -641,64 +642,98 @@ void PairSPHSolid::update_crack_cuts(int from, int to)
 
 void PairSPHSolid::scan_cracks()
 {
-  double **x = atom->x;
   const double *rmass = atom->rmass;
   const double *rho = atom->rho;
+  const int nall = atom->nlocal + atom->nghost;
+  // the volumes of the state this pass reads (in the force pass, the advanced density)
+  for (int i = 0; i < nall; i++) volume[i] = rmass[i] / rho[i];
+
+  crack_scan_loops();
+
+  comm_stage = COMM_CRACKS;
+  if (force->newton_pair) comm->reverse_comm(this);
+  comm->forward_comm(this);
+  for (int i = 0; i < nall; i++) crack_zone[i] = MAX(crack_field[i][CRACK_LARGEST], crack_cut[i]);
+  crack_field_step = update->ntimestep;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHSolid::crack_scan_loops()
+{
+  clear_crack_field(0, first_pass_atoms(), crack_field);
+  scan_crack_pairs(0, list->inum, crack_field);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHSolid::clear_crack_field(int from, int to, double **field)
+{
+  for (int i = from; i < to; i++)
+    for (int k = 0; k < NCRACK_FIELD; k++) field[i][k] = 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   the pairs of atoms ilist[ifrom..ito) into field: the gradient of the cut,
+   sum_b V_b (c_b - c_a) grad_a W_ab, and the largest neighbouring cut
+------------------------------------------------------------------------- */
+
+void PairSPHSolid::scan_crack_pairs(int ifrom, int ito, double **field)
+{
+  double **x = atom->x;
   const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
   const int newton_pair = force->newton_pair;
   const int dim = domain->dimension;
   const double cutoff_sq = cutoff * cutoff;
+  const CubicSplineKernel w_kernel = kernel;
+  const double *vol = volume;
+  const double *cut = crack_cut;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
 
-  for (int i = 0; i < (newton_pair ? nall : nlocal); i++)
-    for (int k = 0; k < NCRACK_FIELD; k++) crack_field[i][k] = 0.0;
-
-  const double *cut = crack_cut;
-  for (int ii = 0; ii < list->inum; ii++) {
+  for (int ii = ifrom; ii < ito; ii++) {
     const int i = ilist[ii];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
+    const double cut_i = cut[i];
+    double *field_i = field[i];
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      if (cut[i] == 0.0 && cut[j] == 0.0) continue;
-      const double rise = cut[j] - cut[i];
-      double del[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], dim == 3 ? x[j][2] - x[i][2] : 0.0};
+      if (cut_i == 0.0 && cut[j] == 0.0) continue;
+      const double del[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1],
+                             dim == 3 ? x[j][2] - x[i][2] : 0.0};
       const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
       if (rsq >= cutoff_sq) continue;
-      // sum_b V_b (c_b - c_a) grad_a W_ab, with grad_a W_ab = -gw (x_b - x_a) for both atoms
-      const double gw = -kernel.gradient_over_r(sqrt(rsq));
-      const double to_i = rmass[j] / rho[j] * rise * gw, to_j = rmass[i] / rho[i] * rise * gw;
-      double *field_i = crack_field[i];
+      // grad_a W_ab = -gw (x_b - x_a) for both atoms
+      const double gw = -w_kernel.gradient_over_r_fast(sqrt(rsq));
+      const double rise = (cut[j] - cut_i) * gw;
+      const double to_i = vol[j] * rise;
       for (int k = 0; k < 3; k++) field_i[k] += to_i * del[k];
       field_i[CRACK_LARGEST] = MAX(field_i[CRACK_LARGEST], cut[j]);
       if (newton_pair || j < nlocal) {
-        double *field_j = crack_field[j];
+        double *field_j = field[j];
+        const double to_j = vol[i] * rise;
         for (int k = 0; k < 3; k++) field_j[k] += to_j * del[k];
-        field_j[CRACK_LARGEST] = MAX(field_j[CRACK_LARGEST], cut[i]);
+        field_j[CRACK_LARGEST] = MAX(field_j[CRACK_LARGEST], cut_i);
       }
     }
   }
-
-  comm_stage = COMM_CRACKS;
-  if (newton_pair) comm->reverse_comm(this);
-  comm->forward_comm(this);
-  for (int i = 0; i < nall; i++) crack_zone[i] = MAX(crack_field[i][CRACK_LARGEST], cut[i]);
 }
 
 /* ----------------------------------------------------------------------
-   the cut of the crack that pair (i, j) crosses (del = x_j - x_i)
+   whether the crack field of the last force pass still serves this step's
+   first pass: it was computed on the step before, from the damage and
+   stress this step starts from, and no neighbour build has since renumbered
+   atoms or ghosts
 ------------------------------------------------------------------------- */
 
-double PairSPHSolid::pair_crossing(int i, int j, const double *del) const
+int PairSPHSolid::crack_field_current() const
 {
-  return crossing_cut(crack_field[i], crack_field[i][CRACK_LARGEST], crack_field[j],
-                      crack_field[j][CRACK_LARGEST], del);
+  return crack_field_step >= 0 && crack_field_step == update->ntimestep - 1 &&
+      neighbor->lastcall < update->ntimestep;
 }
 
-/* ---------------------------------------------------------------------- */
 
 void PairSPHSolid::correction_loops()
 {

@@ -13,6 +13,7 @@ PairStyle(sph/solid,PairSPHSolid);
 #define LMP_PAIR_SPH_SOLID_H
 
 #include "pair.h"
+#include "sph_crack.h"
 #include "sph_elastic.h"
 #include "sph_kernel.h"
 
@@ -26,6 +27,9 @@ class PairSPHSolid : public Pair {
  public:
   // first-pass sums per atom: the velocity gradient (9) and the moment matrix (6)
   static constexpr int NFIRST_PASS = 15;
+  // a crack field row: the gradient of the cut field and the largest cut among the
+  // neighbours (sph_crack.h)
+  static constexpr int NCRACK_FIELD = 4, CRACK_LARGEST = 3;
 
   PairSPHSolid(class LAMMPS *);
   ~PairSPHSolid() override;
@@ -114,6 +118,7 @@ class PairSPHSolid : public Pair {
   double *crack_cut;               // how much of its pairs a crack through the atom takes
   double **crack_field;            // gradient of the cut (3) and largest neighbouring cut
   double *crack_zone;              // > 0 where a pair of the atom can be cut
+  bigint crack_field_step;         // step of the force pass that last computed the field
   std::vector<class FixSPHDamage *> damage_fixes;    // they own each atom's strength
   enum { COMM_TERMS, COMM_FIRST_PASS, COMM_CRACKS, COMM_CUTS };
   int comm_stage;
@@ -137,10 +142,18 @@ class PairSPHSolid : public Pair {
   void wall_force_pair(int, int, double, double, double, double, double **, void *);
   void crack_weights(int, bool, const int *, int, double *, double *, double *) const;
   void scan_cracks();
+  void clear_crack_field(int, int, double **);
+  void scan_crack_pairs(int, int, double **);
   void update_crack_cuts(int, int);
   void set_defaults();
   int any_damage() const;
-  double pair_crossing(int, int, const double *) const;
+  int crack_field_current() const;
+  // the cut of the crack that pair (i, j) crosses (del = x_j - x_i), in the inner loops
+  double pair_crossing(int i, int j, const double *del) const
+  {
+    return SPHSoil::crossing_cut(crack_field[i], crack_field[i][CRACK_LARGEST], crack_field[j],
+                                 crack_field[j][CRACK_LARGEST], del);
+  }
   void tally_strain_energy();
   void prepare_force_terms();
   void compute_force_terms(int, int);
@@ -150,6 +163,7 @@ class PairSPHSolid : public Pair {
   virtual void gradient_loops();
   virtual void force_term_loops();
   virtual void correction_loops();
+  virtual void crack_scan_loops();
   virtual void tally_pair(void *, int, int, int, int, double, double, double, double, double,
                           double);
   virtual void tally_one(void *, int, double, double, double, double, double, double);

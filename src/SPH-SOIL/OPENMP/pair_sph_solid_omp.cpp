@@ -98,6 +98,44 @@ void PairSPHSolidOMP::gradient_loops()
   }
 }
 
+/* ----------------------------------------------------------------------
+   the crack scan split as the first pass: the threads' fields sit in the
+   first pass's per-thread rows, which are free between the passes
+------------------------------------------------------------------------- */
+
+void PairSPHSolidOMP::crack_scan_loops()
+{
+  static_assert(NCRACK_FIELD <= NFIRST_PASS, "a crack field row fits a first-pass row");
+  const int nthreads = comm->nthreads;
+  const int inum = list->inum;
+  const int nclear = first_pass_atoms();
+  grow_thread_arrays(nthreads);
+
+#if defined(_OPENMP)
+#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(inum, nclear)
+#endif
+  {
+    int ifrom, ito, tid;
+    loop_setup_thr(ifrom, ito, tid, inum, nthreads);
+    double **field = tid == 0 ? crack_field : thread_rows[tid - 1];
+    clear_crack_field(0, nclear, field);
+    scan_crack_pairs(ifrom, ito, field);
+
+#if defined(_OPENMP)
+#pragma omp barrier
+#endif
+    // gradients add up, the largest neighbouring cut is the largest of the threads'
+    int from, to, slice_tid;
+    loop_setup_thr(from, to, slice_tid, nclear, nthreads);
+    for (int t = 0; t < nthreads - 1; t++)
+      for (int i = from; i < to; i++) {
+        const double *other = thread_rows[t][i];
+        for (int k = 0; k < CRACK_LARGEST; k++) crack_field[i][k] += other[k];
+        crack_field[i][CRACK_LARGEST] = MAX(crack_field[i][CRACK_LARGEST], other[CRACK_LARGEST]);
+      }
+  }
+}
+
 /* ---------------------------------------------------------------------- */
 
 void PairSPHSolidOMP::force_term_loops()

@@ -31,6 +31,7 @@ class PairSPHSolidOMP : public PairSPHSolid, public ThrOMP {
   void gradient_loops() override;
   void force_term_loops() override;
   void correction_loops() override;
+  void crack_scan_loops() override;
   void tally_pair(void *, int, int, int, int, double, double, double, double, double,
                   double) override;
   void tally_one(void *, int, double, double, double, double, double, double) override;
