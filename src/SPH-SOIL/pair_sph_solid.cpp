@@ -1145,6 +1145,8 @@ void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_contex
   const double *tf = scratch[0];
   constexpr int stride = NSCRATCH;
   const double *zone = crack_zone;
+  const double *cut = crack_cut;
+  const double *field = CRACK ? crack_field[0] : nullptr;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
@@ -1171,9 +1173,6 @@ void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_contex
       double out[3][PAIR_BLOCK];
       int special = 0;
       for (int k = 0; k < nblock; k++) js[k] = jlist[first + k] & NEIGHMASK;
-      // near a crack each pair carries the weights of sph_crack.h, 1 elsewhere
-      double share_i[PAIR_BLOCK], share_j[PAIR_BLOCK], share_stabilised[PAIR_BLOCK];
-      if (CRACK) crack_weights(i, cracked_i, js, nblock, share_i, share_j, share_stabilised);
 
 #if defined(_OPENMP)
 #pragma omp simd reduction(| : special)
@@ -1205,10 +1204,21 @@ void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_contex
         }
         if (STABILISED) fn = artificial_stress_factor(w * inv_w_spacing, exponent) - offset;
         double t[3][3];
-        if (CRACK)
-          momentum_pair_tensor<DIM, STABILISED, 1>(terms_i, terms_j, pi_ab, fn, share_i[k],
-                                                   share_j[k], share_stabilised[k], t);
-        else
+        if (CRACK) {
+          // near a crack each pair carries the weights of sph_crack.h: w_ij = 1 - max(c_j,
+          // crossing) for the stress of i, w_ji for that of j, 1 - max(c_i, c_j, crossing)
+          // for the artificial stress; 1 out of the crack zone
+          const double to_j[3] = {-del[0], -del[1], DIM == 3 ? -del[2] : 0.0};
+          const bool cut_pair = cracked_i && zone[j] > 0.0;
+          const double crossing =
+              crossing_cut(field + NCRACK_FIELD * i, field[NCRACK_FIELD * i + CRACK_LARGEST],
+                           field + NCRACK_FIELD * j, field[NCRACK_FIELD * j + CRACK_LARGEST], to_j);
+          const double share_i = cut_pair ? 1.0 - MAX(cut[j], crossing) : 1.0;
+          const double share_j = cut_pair ? 1.0 - MAX(cut[i], crossing) : 1.0;
+          const double share_stabilised = cut_pair ? 1.0 - max3(cut[i], cut[j], crossing) : 1.0;
+          momentum_pair_tensor<DIM, STABILISED, 1>(terms_i, terms_j, pi_ab, fn, share_i, share_j,
+                                                   share_stabilised, t);
+        } else
           momentum_pair_tensor<DIM, STABILISED, 0>(terms_i, terms_j, pi_ab, fn, 1.0, 1.0, 1.0, t);
         // force on i: m_i m_j T grad_i W_ij with grad_i W_ij = gw del
         const double scale = use ? mass_i * rmass[j] * gw : 0.0;
@@ -1303,29 +1313,6 @@ void PairSPHSolid::wall_force_pair(int i, int j, double rsq, double delx, double
   for (int p = 0; p < 3; p++) f[a][p] += fa[p];
   if (vflag_either && !vflag_fdotr)
     tally_one(tally_context, a, fa[0], fa[1], fa[2], del[0], del[1], del[2]);
-}
-
-/* ----------------------------------------------------------------------
-   the weights of sph_crack.h for the force pass of atom i with a block of
-   neighbours js: w_ij = 1 - max(c_j, crossing) for the stress of i,
-   w_ji for the stress of j, 1 - max(c_i, c_j, crossing) for the artificial
-   stress; 1 for pairs out of the crack zone
-------------------------------------------------------------------------- */
-
-void PairSPHSolid::crack_weights(int i, bool cracked_i, const int *js, int n, double *share_i,
-                                 double *share_j, double *share_stabilised) const
-{
-  double **x = atom->x;
-  for (int k = 0; k < n; k++) {
-    const int j = js[k];
-    share_i[k] = share_j[k] = share_stabilised[k] = 1.0;
-    if (!cracked_i || !(crack_zone[j] > 0.0)) continue;
-    const double to_j[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
-    const double crossing = pair_crossing(i, j, to_j);
-    share_i[k] = 1.0 - MAX(crack_cut[j], crossing);
-    share_j[k] = 1.0 - MAX(crack_cut[i], crossing);
-    share_stabilised[k] = 1.0 - max3(crack_cut[i], crack_cut[j], crossing);
-  }
 }
 
 /* ---------------------------------------------------------------------- */

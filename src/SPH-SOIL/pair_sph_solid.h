@@ -140,7 +140,6 @@ class PairSPHSolid : public Pair {
   double wall_shear_share(int, const FixSPHWall *) const;
   void wall_gradient_pair(int, int, double, double, double, double, double **, double *);
   void wall_force_pair(int, int, double, double, double, double, double **, void *);
-  void crack_weights(int, bool, const int *, int, double *, double *, double *) const;
   void scan_cracks();
   void clear_crack_field(int, int, double **);
   void scan_crack_pairs(int, int, double **);
