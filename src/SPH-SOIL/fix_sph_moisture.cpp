@@ -25,10 +25,12 @@
 #include "neighbor.h"
 #include "pair_sph_solid.h"
 #include "region.h"
+#include "sph_damage.h"
 #include "update.h"
 
 #include <cmath>
 #include <cstring>
+#include <string>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -72,7 +74,7 @@ MoistureTable parse_table(const char *keyword, int &iarg, int narg, char **arg, 
    fix ID group sph/moisture field d_name diffusivity types D [diffusivity ...] dt T
        [every N] [diffusivity_factor N w f ...]
        [evaporation flux E [residual w_r] [region ID] | evaporation transfer k w_air [region ID]]
-       [fixed group] [sealed yes|no] [crack_faces yes|no]
+       [fixed group] [sealed yes|no] [crack_faces yes|no|open]
        [shrinkage beta w_sl [rule paper|eigenstrain]] [property d_name N w v ...]
        [control kinetic R [hold N]] [surface d_name]
 ------------------------------------------------------------------------- */
@@ -80,7 +82,7 @@ MoistureTable parse_table(const char *keyword, int &iarg, int narg, char **arg, 
 FixSPHMoisture::FixSPHMoisture(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), drying_step(0.0), evaporation_flux(0.0), transfer_coefficient(0.0),
     residual_water(0.0), region(nullptr),
-    fixed_groupbit(0), sealed(true), crack_faces(true), shrinkage_coefficient(0.0),
+    fixed_groupbit(0), sealed(true), crack_faces(FACES_CUT), shrinkage_coefficient(0.0),
     shrinkage_limit(0.0), rule(ShrinkageRule::PAPER), kinetic_ratio(0.0),
     max_hold_updates(DEFAULT_MAX_HOLD_UPDATES), drying_time(0.0), evaporated(0.0),
     held_updates(0.0), done_updates(0.0), holding_for(0), last_ratio(0.0), drying_step_done(-1),
@@ -181,7 +183,15 @@ FixSPHMoisture::FixSPHMoisture(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (strcmp(arg[iarg], "crack_faces") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/moisture crack_faces", error);
-      crack_faces = utils::logical(FLERR, arg[iarg + 1], false, lmp) != 0;
+      const std::string faces = arg[iarg + 1];
+      if (faces == "open")
+        crack_faces = FACES_OPEN;
+      else if (faces == "yes" || faces == "on" || faces == "true" || faces == "1")
+        crack_faces = FACES_CUT;
+      else if (faces == "no" || faces == "off" || faces == "false" || faces == "0")
+        crack_faces = FACES_NONE;
+      else
+        error->all(FLERR, "Fix sph/moisture crack_faces must be yes, no or open, not {}", faces);
       iarg += 2;
     } else if (strcmp(arg[iarg], "shrinkage") == 0) {
       if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix sph/moisture shrinkage", error);
@@ -471,7 +481,7 @@ void FixSPHMoisture::dry(bool advance)
       // a pair across a crack sees empty space, so the crack's faces dry, and passes no
       // water; a cracked particle is still soil: it dries through its own faces and
       // exchanges water with the soil on its side of the crack
-      const double passing = crack_faces ? pair->crossing_share(i, j) : 1.0;
+      const double passing = crack_passing(i, j);
       const double g = passing * volume_j * grad_over_r;
       colour[0] += g * dx;
       colour[1] += g * dy;
@@ -642,4 +652,18 @@ double FixSPHMoisture::memory_usage()
   return (double) sizeof(double) *
       (increments.capacity() + new_water.capacity() + outflow.capacity() + area.capacity() +
        volumes.capacity() + own_diffusivity.capacity());
+}
+
+/* ----------------------------------------------------------------------
+   share of pair (i, j) that is soil, not the empty space of a crack: under
+   crack_faces yes the uncut share, under open none once the crack between
+   them is open (it has lost CRACKED_SHARE of its strength) and all before
+------------------------------------------------------------------------- */
+
+double FixSPHMoisture::crack_passing(int i, int j) const
+{
+  if (crack_faces == FACES_NONE) return 1.0;
+  const double passing = pair->crossing_share(i, j);
+  if (crack_faces == FACES_CUT) return passing;
+  return 1.0 - passing >= CRACKED_SHARE ? 0.0 : 1.0;
 }

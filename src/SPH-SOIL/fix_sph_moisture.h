@@ -57,7 +57,10 @@ class FixSPHMoisture : public Fix {
   class Region *region;
   int fixed_groupbit;                   // water content held (a reservoir)
   bool sealed;                          // atoms outside the group close the surface
-  bool crack_faces;                     // cracks cut the pairs: crack faces dry
+  // how cracks cut the pairs, so that their faces dry: not at all, by their cut (a
+  // partly cut pair partly dries), or once open
+  enum { FACES_NONE, FACES_CUT, FACES_OPEN };
+  int crack_faces;
   double shrinkage_coefficient;         // beta: strain per unit of water lost; 0: none
   double shrinkage_limit;
   SPHSoil::ShrinkageRule rule;
@@ -98,6 +101,7 @@ class FixSPHMoisture : public Fix {
 
   double *water() const;
   double diffusivity(int type, double w) const;
+  double crack_passing(int i, int j) const;
   void dry(bool advance);
   void update_properties();
   void check_water(const char *when);

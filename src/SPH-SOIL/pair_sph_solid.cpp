@@ -78,7 +78,7 @@ PairSPHSolid::PairSPHSolid(LAMMPS *lmp) :
     Pair(lmp), spacing(0.0), stress_offset(0.0), mean_sound_speed(nullptr), cutoff(0.0),
     inv_kernel_at_spacing(0.0), viscosity_h_sq_eps(0.0), nmax(0),
     scratch(nullptr), volume(nullptr),
-    moments_current(0), scratch_holds(SCRATCH_EMPTY), last_gradient_step(-1), crack_flag(0),
+    moments_current(0), scratch_holds(SCRATCH_EMPTY), last_gradient_step(-1), crack_flag(0), through_own_cut(0.0),
     crack_active(0), effective_stress_flag(0), crack_cut(nullptr), crack_field(nullptr),
     crack_zone(nullptr), crack_field_step(-1), comm_stage(COMM_TERMS),
     wall_groupbits(0)
@@ -397,13 +397,21 @@ void PairSPHSolid::init_style()
   // fix sph/damage asks for cracks that cut pairs, and under the crack band model the atoms'
   // stress is their effective stress; each fix owns the strength of its atoms
   crack_flag = effective_stress_flag = 0;
+  int through_fixes = 0, cutting_fixes = 0;
   damage_fixes.clear();
   for (auto &fix : modify->get_fix_by_style("^sph/damage")) {
     auto damage_fix = dynamic_cast<FixSPHDamage *>(fix);
     damage_fixes.push_back(damage_fix);
     if (damage_fix->cuts_pairs()) crack_flag = 1;
     if (damage_fix->stress_is_effective()) effective_stress_flag = 1;
+    cutting_fixes += damage_fix->cuts_pairs();
+    through_fixes += damage_fix->sees_through_own_cut();
   }
+  // a pair of two groups' particles takes one rule
+  if (through_fixes > 0 && through_fixes < cutting_fixes)
+    error->all(FLERR, "Pair sph/solid: the fix sph/damage commands that cut pairs must all "
+               "give cut through, or none");
+  through_own_cut = through_fixes > 0 ? 1.0 : 0.0;
   if (crack_flag && !crack_field) nmax = 0;    // regrow with the crack arrays
   crack_active = 0;
 
@@ -843,6 +851,7 @@ void PairSPHSolid::gradient_pass(int ifrom, int ito, double **rows, double *drho
 
   const double *cut = crack_cut;
   const double *zone = crack_zone;
+  const double through = through_own_cut;
 
   for (int ii = ifrom; ii < ito; ii++) {
     const int i = ilist[ii];
@@ -882,8 +891,8 @@ void PairSPHSolid::gradient_pass(int ifrom, int ito, double **rows, double *drho
         double to_j[3] = {0.0, 0.0, 0.0};
         for (int k = 0; k < DIM; k++) to_j[k] = -del[k];
         const double crossing = pair_crossing(i, j, to_j);
-        const double weight_i = 1.0 - MAX(cut[j], crossing);
-        const double weight_j = 1.0 - MAX(cut[i], crossing);
+        const double weight_i = pair_weight(through * cut[i], cut[j], crossing);
+        const double weight_j = pair_weight(through * cut[j], cut[i], crossing);
         volume_j *= weight_i;
         mass_j *= weight_i;
         volume_ij *= weight_j;
@@ -1145,6 +1154,7 @@ void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_contex
   const double *tf = scratch[0];
   constexpr int stride = NSCRATCH;
   const double *zone = crack_zone;
+  const double through = through_own_cut;
   const double *cut = crack_cut;
   const double *field = CRACK ? crack_field[0] : nullptr;
   const int *ilist = list->ilist;
@@ -1205,16 +1215,18 @@ void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_contex
         if (STABILISED) fn = artificial_stress_factor(w * inv_w_spacing, exponent) - offset;
         double t[3][3];
         if (CRACK) {
-          // near a crack each pair carries the weights of sph_crack.h: w_ij = 1 - max(c_j,
-          // crossing) for the stress of i, w_ji for that of j, 1 - max(c_i, c_j, crossing)
-          // for the artificial stress; 1 out of the crack zone
+          // near a crack each pair carries the weights of sph_crack.h: w_ij for the stress
+          // of i, w_ji for that of j, 1 - max(c_i, c_j, crossing) for the artificial
+          // stress; 1 out of the crack zone
           const double to_j[3] = {-del[0], -del[1], DIM == 3 ? -del[2] : 0.0};
           const bool cut_pair = cracked_i && zone[j] > 0.0;
           const double crossing =
               crossing_cut(field + NCRACK_FIELD * i, field[NCRACK_FIELD * i + CRACK_LARGEST],
                            field + NCRACK_FIELD * j, field[NCRACK_FIELD * j + CRACK_LARGEST], to_j);
-          const double share_i = cut_pair ? 1.0 - MAX(cut[j], crossing) : 1.0;
-          const double share_j = cut_pair ? 1.0 - MAX(cut[i], crossing) : 1.0;
+          const double share_i =
+              cut_pair ? pair_weight(through * cut[i], cut[j], crossing) : 1.0;
+          const double share_j =
+              cut_pair ? pair_weight(through * cut[j], cut[i], crossing) : 1.0;
           const double share_stabilised = cut_pair ? 1.0 - max3(cut[i], cut[j], crossing) : 1.0;
           momentum_pair_tensor<DIM, STABILISED, 1>(terms_i, terms_j, pi_ab, fn, share_i, share_j,
                                                    share_stabilised, t);

@@ -113,6 +113,7 @@ class PairSPHSolid : public Pair {
 
   // cracks that cut pairs (sph_crack.h), asked for by fix sph/damage
   int crack_flag;                  // cut pairs by damage
+  double through_own_cut;          // 1 under cut through: a cracked particle sees past its cut
   int crack_active;                // some particle is damaged: the pair damages are on
   int effective_stress_flag;       // atoms carry their effective stress less d <.>+
   double *crack_cut;               // how much of its pairs a crack through the atom takes

@@ -13,14 +13,17 @@
 // open = sigma_1 / sigma_t (at most 1), sigma_1 the largest principal effective stress;
 // under the paper's rule c = d, a failed particle being a crack.
 //
-// Particle a sees its neighbour b with the weight w_ab = 1 - max(c_b, crossing), where the
-// crossing is the cut of a crack between them: both particles see the cut rise towards the
-// other along the gradient g_a = sum_b V_b (c_b - c_a) grad_a W_ab, and it carries the
-// smaller of the two particles' largest neighbouring cut.  The first pass (velocity
-// gradient, density rate, moment matrix) and the force pass use the same weights, so the
-// forces stay conservative: an intact particle next to an open crack interacts with its own
-// side only, both passes alike, while the cracked particle, whose strain is the opening,
-// keeps seeing both faces.
+// Particle a sees its neighbour b with the weight w_ab = 1 - max(c_b, X_ab), where
+// the crossing X_ab is the cut of a crack between them: both particles see the cut rise
+// towards the other along the gradient g_a = sum_b V_b (c_b - c_a) grad_a W_ab, and it
+// carries the smaller of the two particles' largest neighbouring cut.  The first pass
+// (velocity gradient, density rate, moment matrix) and the force pass use the same weights,
+// so the forces stay conservative: an intact particle next to an open crack interacts with
+// its own side only, both passes alike.  A crack that runs between two cracked particles
+// is then seen by neither: their strain stops following the opening, and they can stall
+// with part of their strength left.  Under fix sph/damage's cut through a particle sees
+// past its own cut, w_ab = 1 - (1 - c_a) max(c_b, X_ab): a cracked particle keeps both
+// faces and its cracked neighbours in view and softens to the end (doc/fracture.md).
 
 #ifndef LMP_SPH_SOIL_CRACK_H
 #define LMP_SPH_SOIL_CRACK_H
@@ -62,6 +65,15 @@ namespace SPHSoil {
     const bool aligned = !(along_a * along_a < cos_sq * ga_sq * del_sq) &&
         !(along_b * along_b < cos_sq * gb_sq * del_sq);
     return towards && aligned ? (ma < mb ? ma : mb) : 0.0;
+  }
+
+  // w_ab: the weight with which particle a sees b, of cut cut_other, across a crossing
+  // cut crossing; seen_past is the share of its own cut a sees past (c_a under cut through,
+  // 0 otherwise)
+  inline double pair_weight(double seen_past, double cut_other, double crossing)
+  {
+    const double blocked = cut_other > crossing ? cut_other : crossing;
+    return 1.0 - (1.0 - seen_past) * blocked;
   }
 
   inline double max3(double a, double b, double c)

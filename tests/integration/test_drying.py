@@ -269,6 +269,37 @@ def test_faces_of_a_crack_that_the_damage_opens_dry(lmp_run):
     assert np.allclose(surface[2:], 4 * 8e-3, rtol=0.06, atol=0.0), surface
 
 
+def test_only_open_cracks_dry_under_crack_faces_open(lmp_run):
+    """The same strip, its cracked particles seeing past their own cut (fix sph/damage cut
+    through) so that the crack opens to the end, judged open by compute sph/cracks' share of
+    strength lost.  Until the crack has lost 99 % of its strength, crack_faces open cuts no
+    pair: its free
+    surface is that of crack_faces no to round-off (the ends, and the kernel deficit of the
+    stretched band), while crack_faces yes, which cuts the partly cracked pairs by their
+    cut, adds the softening band's area; once open, its two faces join the ends."""
+    watched = ("compute         cracks all sph/cracks axis x\n"
+               "compute         lost all reduce max c_cracks\n"
+               "thermo_style    custom step f_dry[4] c_lost\n"
+               "thermo          250\nrun             14000")
+    script = PULLED.replace("thermo_style    custom step f_dry[4]\nthermo          2000\n"
+                            "run             14000", watched)
+    script = script.replace("strength 2 3900.0", "strength 2 3900.0 cut through")
+    runs = {}
+    for faces in ("yes", "open", "no"):
+        lmp_run.script(script.replace("every 100", f"every 100 crack_faces {faces}"),
+                       name=f"in.{faces}")
+        runs[faces] = thermo_runs(lmp_run.workdir / "log.lammps")[-1]
+    lost = runs["open"]["c_lost"]
+    for faces in ("yes", "no"):
+        assert np.array_equal(lost, runs[faces]["c_lost"])    # the faces do not change the crack
+    before = lost < 0.99
+    assert before.any() and lost[-1] >= 0.99
+    surface = {faces: run["f_dry[4]"] for faces, run in runs.items()}
+    assert np.allclose(surface["open"][before], surface["no"][before], rtol=1e-9, atol=0.0)
+    assert (surface["yes"][before] > 1.2 * surface["open"][before]).any()
+    assert surface["open"][-1] == pytest.approx(4 * 8e-3, rel=0.06)
+
+
 def test_energy_field_is_the_typed_fracture_energy(lmp_run):
     """fix sph/damage energy_field: a per-atom G_f equal everywhere to the type's gives the
     same crack, bit for bit."""

@@ -140,11 +140,12 @@ def traction_across_crack(dim, cut, sigma, cracked=True, nprocs=1):
     return force / (36e-6 if dim == 3 else 6e-3)    # the 6 x 6 (or 6) mm cross-section
 
 
+@pytest.mark.parametrize("rule", ["yes", "through"])
 @pytest.mark.parametrize("dim", [3, 2])
-def test_open_crack_carries_no_tension(dim):
-    intact = traction_across_crack(dim, "yes", SIGMA_T, cracked=False)
+def test_open_crack_carries_no_tension(dim, rule):
+    intact = traction_across_crack(dim, rule, SIGMA_T, cracked=False)
     assert intact == pytest.approx(-SIGMA_T, rel=1e-6)
-    cut = traction_across_crack(dim, "yes", SIGMA_T)
+    cut = traction_across_crack(dim, rule, SIGMA_T)
     uncut = traction_across_crack(dim, "no", SIGMA_T)
     print(f"{dim}D: a cracked layer passes on {cut / intact:.2e} of the intact traction when "
           f"cracks cut pairs, {uncut / intact:.3f} when they do not")
@@ -152,12 +153,25 @@ def test_open_crack_carries_no_tension(dim):
     assert uncut / intact > 0.3    # the pathology: damage per particle alone leaves half
 
 
+@pytest.mark.parametrize("rule", ["yes", "through"])
 @pytest.mark.parametrize("dim", [3, 2])
-def test_closed_crack_carries_compression(dim):
-    intact = traction_across_crack(dim, "yes", -SIGMA_T, cracked=False)
-    cracked = traction_across_crack(dim, "yes", -SIGMA_T)
+def test_closed_crack_carries_compression(dim, rule):
+    intact = traction_across_crack(dim, rule, -SIGMA_T, cracked=False)
+    cracked = traction_across_crack(dim, rule, -SIGMA_T)
     print(f"{dim}D: a closed cracked layer passes on {cracked / intact:.4f} of the compression")
     assert cracked / intact == pytest.approx(1.0, abs=0.05)
+
+
+def test_fixes_that_cut_pairs_agree_on_cut_through(lmp_run):
+    script = CRACKED_BLOCK.format(dim=2, lattice="sq", oz=0.0, zrange="-0.5 0.5", cut="yes",
+                                  mass=1330 * 1e-6)
+    script = script.replace("fix damage all sph/damage cut yes",
+                            "region left block EDGE 0.01 EDGE EDGE EDGE EDGE units box\n"
+                            "group left region left\ngroup right subtract all left\n"
+                            "fix damage right sph/damage cut yes\n"
+                            "fix damage2 left sph/damage cut through\nrun 0")
+    output = lmp_run.script(script, expect_error=True)
+    assert "must all give cut through, or none" in output
 
 
 # --- the nonlocal onset: a loaded band over a weaker-loaded base, one step ----------------

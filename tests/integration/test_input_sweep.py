@@ -229,7 +229,8 @@ STYLES = {
                 ("energy", Keyword("energy")),
                 ("*", Types("types")), ("0.5", Real("energy", lo=0.0)),
                 ("band", Keyword("band")), ("1.7", Real("band", 0.0, 100.0, True, False)),
-                ("cut", Keyword("cut")), ("yes", Boolean("cut"))]),
+                ("cut", Keyword("cut")),
+                ("yes", Word("cut", "yes", "no", "on", "off", "true", "false", "1", "0", "through"))]),
     "fix sph/damage brittle": dict(
         style="sph/damage", before=PAIR + INTEGRATE, after=RUN,
         tokens=[("fix", Fixed("command")), ("dmg", Fixed("ID")), ("all", Fixed("group")),
@@ -238,7 +239,8 @@ STYLES = {
                 ("strength", Keyword("strength")),
                 ("*", Types("types")), ("4000", Real("strength", lo=0.0)),
                 ("residual", Keyword("residual")), ("keep", Word("residual", "keep", "release")),
-                ("cut", Keyword("cut")), ("no", Boolean("cut"))]),
+                ("cut", Keyword("cut")),
+                ("no", Word("cut", "yes", "no", "on", "off", "true", "false", "1", "0", "through"))]),
     "fix sph/damage strength_field": dict(
         style="sph/damage", before=PAIR + INTEGRATE + "fix prop all property/atom d_s\n"
         "set group all d_s 4000\n", after=RUN,
@@ -280,7 +282,8 @@ STYLES = {
                 ("region", Keyword("region")), ("top", Word("evaporation region", "top")),
                 ("fixed", Keyword("fixed")), ("low", Word("fixed group", "low")),
                 ("sealed", Keyword("sealed")), ("no", Boolean("sealed")),
-                ("crack_faces", Keyword("crack_faces")), ("yes", Boolean("crack_faces")),
+                ("crack_faces", Keyword("crack_faces")),
+                ("yes", Word("crack_faces", "yes", "no", "on", "off", "true", "false", "1", "0", "open")),
                 ("shrinkage", Keyword("shrinkage")),
                 ("0.2", Real("shrinkage coefficient", lo=0.0)),
                 ("0.1", Real("shrinkage limit", lo=0.0, lo_open=False)),

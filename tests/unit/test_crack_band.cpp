@@ -307,6 +307,24 @@ TEST(CrackCut, CrossingOfACrackedLayerOnALattice)
   EXPECT_EQ(crossing_cut(none, 0.0, right, 1.0, across), 0.0);
 }
 
+TEST(CrackCut, PairWeight)
+{
+  EXPECT_EQ(pair_weight(0.0, 0.0, 0.0), 1.0);    // out of any crack
+  // an intact particle beside an open crack sees nothing across it
+  EXPECT_EQ(pair_weight(0.0, 0.0, 1.0), 0.0);
+  EXPECT_EQ(pair_weight(0.0, 1.0, 0.0), 0.0);    // nor the fully cracked particle itself
+  // seeing past none of its own cut (cut yes), a particle sees 1 - max(c_b, X)
+  EXPECT_DOUBLE_EQ(pair_weight(0.0, 0.6, 0.3), 0.4);
+  EXPECT_DOUBLE_EQ(pair_weight(0.0, 0.2, 0.7), 0.3);
+  // under cut through a cracked particle keeps the far face and its cracked neighbours in
+  // view in proportion to its own cut, so that its strain follows the opening to the end
+  EXPECT_DOUBLE_EQ(pair_weight(0.4, 0.0, 1.0), 0.4);
+  EXPECT_EQ(pair_weight(1.0, 0.0, 1.0), 1.0);
+  EXPECT_DOUBLE_EQ(pair_weight(0.5, 0.6, 0.0), 0.7);    // a crack between two cracked ones
+  EXPECT_EQ(pair_weight(1.0, 0.7, 1.0), 1.0);
+  EXPECT_DOUBLE_EQ(pair_weight(0.5, 0.2, 0.8), 0.6);
+}
+
 TEST(MomentumPairTensor, IntactPairIsTheSymmetricSPHForm)
 {
   double ta[NTERMS], tb[NTERMS];
