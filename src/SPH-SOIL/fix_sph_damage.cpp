@@ -28,6 +28,7 @@
 #include "neighbor.h"
 #include "pair_sph_solid.h"
 #include "sph_elastic.h"
+#include "sph_input.h"
 
 #include <cmath>
 #include <cstring>
@@ -59,7 +60,8 @@ enum { DAMAGED = 0, DAMAGED_FRACTION, CRACKED, DISSIPATED, NVALUES };
 
 FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), model(Model::SOFTENING), law(SofteningLaw::LINEAR),
-    band_factor(DEFAULT_BAND_FACTOR), cut_pairs(-1), see_through_own_cut(false), effective_stress(0), keep_residual(false),
+    band_factor(DEFAULT_BAND_FACTOR), cut_pairs(-1), see_through_own_cut(false),
+    effective_stress(0), keep_residual(false),
     band_width(0.0), strength_field(nullptr), strength_index(-1), energy_field(nullptr),
     energy_index(-1), released(0.0), onset_radius(0.0), list(nullptr), pair(nullptr)
 {
@@ -116,14 +118,10 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (strcmp(arg[iarg], "cut") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage cut", error);
-      const std::string cut = arg[iarg + 1];
-      see_through_own_cut = cut == "through";
-      if (see_through_own_cut || cut == "yes" || cut == "on" || cut == "true" || cut == "1")
-        cut_pairs = 1;
-      else if (cut == "no" || cut == "off" || cut == "false" || cut == "0")
-        cut_pairs = 0;
-      else
-        error->all(FLERR, "Fix sph/damage: cut {} must be yes, no or through", cut);
+      see_through_own_cut = strcmp(arg[iarg + 1], "through") == 0;
+      cut_pairs = see_through_own_cut ? 1 : logical_word(arg[iarg + 1]);
+      if (cut_pairs < 0)
+        error->all(FLERR, "Fix sph/damage: cut {} must be yes, no or through", arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "nonlocal") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage nonlocal", error);

@@ -26,11 +26,11 @@
 #include "pair_sph_solid.h"
 #include "region.h"
 #include "sph_damage.h"
+#include "sph_input.h"
 #include "update.h"
 
 #include <cmath>
 #include <cstring>
-#include <string>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -183,15 +183,14 @@ FixSPHMoisture::FixSPHMoisture(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (strcmp(arg[iarg], "crack_faces") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/moisture crack_faces", error);
-      const std::string faces = arg[iarg + 1];
-      if (faces == "open")
+      const int faces = logical_word(arg[iarg + 1]);
+      if (strcmp(arg[iarg + 1], "open") == 0)
         crack_faces = FACES_OPEN;
-      else if (faces == "yes" || faces == "on" || faces == "true" || faces == "1")
-        crack_faces = FACES_CUT;
-      else if (faces == "no" || faces == "off" || faces == "false" || faces == "0")
-        crack_faces = FACES_NONE;
+      else if (faces >= 0)
+        crack_faces = faces ? FACES_CUT : FACES_NONE;
       else
-        error->all(FLERR, "Fix sph/moisture crack_faces must be yes, no or open, not {}", faces);
+        error->all(FLERR, "Fix sph/moisture crack_faces must be yes, no or open, not {}",
+                   arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "shrinkage") == 0) {
       if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix sph/moisture shrinkage", error);

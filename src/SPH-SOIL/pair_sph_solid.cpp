@@ -78,7 +78,8 @@ PairSPHSolid::PairSPHSolid(LAMMPS *lmp) :
     Pair(lmp), spacing(0.0), stress_offset(0.0), mean_sound_speed(nullptr), cutoff(0.0),
     inv_kernel_at_spacing(0.0), viscosity_h_sq_eps(0.0), nmax(0),
     scratch(nullptr), volume(nullptr),
-    moments_current(0), scratch_holds(SCRATCH_EMPTY), last_gradient_step(-1), crack_flag(0), through_own_cut(0.0),
+    moments_current(0), scratch_holds(SCRATCH_EMPTY), last_gradient_step(-1), crack_flag(0),
+    through_own_cut(0.0),
     crack_active(0), effective_stress_flag(0), crack_cut(nullptr), crack_field(nullptr),
     crack_zone(nullptr), crack_field_step(-1), comm_stage(COMM_TERMS),
     wall_groupbits(0)

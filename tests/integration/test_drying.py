@@ -273,10 +273,10 @@ def test_only_open_cracks_dry_under_crack_faces_open(lmp_run):
     """The same strip, its cracked particles seeing past their own cut (fix sph/damage cut
     through) so that the crack opens to the end, judged open by compute sph/cracks' share of
     strength lost.  Until the crack has lost 99 % of its strength, crack_faces open cuts no
-    pair: its free
-    surface is that of crack_faces no to round-off (the ends, and the kernel deficit of the
-    stretched band), while crack_faces yes, which cuts the partly cracked pairs by their
-    cut, adds the softening band's area; once open, its two faces join the ends."""
+    pair: its free surface is that of crack_faces no to round-off (the ends, and the kernel
+    deficit of the stretched band), while crack_faces yes, which cuts the partly cracked
+    pairs by their cut, adds the softening band's area; once open, its two faces join the
+    ends."""
     watched = ("compute         cracks all sph/cracks axis x\n"
                "compute         lost all reduce max c_cracks\n"
                "thermo_style    custom step f_dry[4] c_lost\n"

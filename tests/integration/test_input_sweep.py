@@ -115,8 +115,10 @@ class Word:
 
 
 class Boolean(Word):
-    def __init__(self, name):
-        super().__init__(name, "yes", "no", "on", "off", "true", "false", "1", "0")
+    """yes/no, and any further words the keyword takes."""
+
+    def __init__(self, name, *more):
+        super().__init__(name, "yes", "no", "on", "off", "true", "false", "1", "0", *more)
 
     def probes(self):
         return ["maybe", "2"]
@@ -230,7 +232,7 @@ STYLES = {
                 ("*", Types("types")), ("0.5", Real("energy", lo=0.0)),
                 ("band", Keyword("band")), ("1.7", Real("band", 0.0, 100.0, True, False)),
                 ("cut", Keyword("cut")),
-                ("yes", Word("cut", "yes", "no", "on", "off", "true", "false", "1", "0", "through"))]),
+                ("yes", Boolean("cut", "through"))]),
     "fix sph/damage brittle": dict(
         style="sph/damage", before=PAIR + INTEGRATE, after=RUN,
         tokens=[("fix", Fixed("command")), ("dmg", Fixed("ID")), ("all", Fixed("group")),
@@ -240,7 +242,7 @@ STYLES = {
                 ("*", Types("types")), ("4000", Real("strength", lo=0.0)),
                 ("residual", Keyword("residual")), ("keep", Word("residual", "keep", "release")),
                 ("cut", Keyword("cut")),
-                ("no", Word("cut", "yes", "no", "on", "off", "true", "false", "1", "0", "through"))]),
+                ("no", Boolean("cut", "through"))]),
     "fix sph/damage strength_field": dict(
         style="sph/damage", before=PAIR + INTEGRATE + "fix prop all property/atom d_s\n"
         "set group all d_s 4000\n", after=RUN,
@@ -283,7 +285,7 @@ STYLES = {
                 ("fixed", Keyword("fixed")), ("low", Word("fixed group", "low")),
                 ("sealed", Keyword("sealed")), ("no", Boolean("sealed")),
                 ("crack_faces", Keyword("crack_faces")),
-                ("yes", Word("crack_faces", "yes", "no", "on", "off", "true", "false", "1", "0", "open")),
+                ("yes", Boolean("crack_faces", "open")),
                 ("shrinkage", Keyword("shrinkage")),
                 ("0.2", Real("shrinkage coefficient", lo=0.0)),
                 ("0.1", Real("shrinkage limit", lo=0.0, lo_open=False)),
