@@ -554,7 +554,11 @@ void FixSPHDamage::count(double *totals)
     const CrackBand band = band_of(i);
     const double kappa = band.history(damage[i]);
     if (band.softened_share(kappa) >= CRACKED_SHARE) local[CRACKED] += 1.0;
-    local[DISSIPATED] += atom->rmass[i] / atom->rho[i] * band.dissipated(kappa);
+    // per unit reference volume, the measure l_c is taken in: a cracked particle's current
+    // volume grows with the crack's opening, which its continuity equation sees
+    const double reference_volume =
+        atom->rmass[i] / pair->material(atom->type[i]).reference_density;
+    local[DISSIPATED] += reference_volume * band.dissipated(kappa);
   }
   if (model == Model::BRITTLE) local[DISSIPATED] = released;
   MPI_Allreduce(local, all, NVALUES + 1, MPI_DOUBLE, MPI_SUM, world);

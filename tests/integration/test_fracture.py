@@ -93,6 +93,25 @@ def test_brittle_rule_energy_scales_with_the_spacing(lmp_run):
     assert energies[RESOLUTIONS[0]] < 0.1 * G_F
 
 
+def test_broken_bar_pulled_on_dissipates_nothing_more(lmp_run):
+    """Once the crack is open the bar carries nothing, so pulling its pieces further apart
+    does no work and softens nothing: both accounts of the energy stay where they are.
+    Under cut through a cracked particle sees the opening past its own cut, and its current
+    volume grows with it; a band account per current volume grew by 6 % of G_f over the last
+    half of this pull, while the grips did no work."""
+    r = pull(lmp_run, 1e-3, cut="through", band=2.2, time=0.12)
+    t, area = r["t"], r["area"]
+    sigma = t["v_sigma"]
+    half = len(sigma) // 2
+    assert np.all(np.abs(sigma[half:]) < 0.01 * WEAK), "the bar is not broken by mid-pull"
+    balance = (t["v_work"] - t["PotEng"] - (t["KinEng"] - t["KinEng"][0])) / area
+    band = t["f_damage[4]"] / area
+    print(f"over the last half of the pull: grips' balance {balance[half]:.5f} -> "
+          f"{balance[-1]:.5f}, the band's account {band[half]:.5f} -> {band[-1]:.5f} J/m^2")
+    assert balance[-1] - balance[half] == pytest.approx(0.0, abs=0.005 * G_F)
+    assert band[-1] - band[half] == pytest.approx(0.0, abs=0.005 * G_F)
+
+
 # --- cracks that cut pairs: a cracked layer in a stressed block, forces from one pass ----
 
 CRACKED_BLOCK = """
