@@ -49,6 +49,7 @@ def pull(lmp, folder, dx, **variables):
         falls[q] = elong[after[0]] if len(after) else np.nan
     return {"dx": dx, "elong": elong, "sigma": sigma, "peak": sigma[peak],
             "dissipated": dissipated[-1] / area, "own_account": t["f_damage[4]"][-1] / area,
+            "stored": t["PotEng"][-1] / area,
             "kinetic": np.max(kinetic[5:] / np.maximum(t["v_work"][5:], 1e-30)),
             "cracked": int(t["f_damage[3]"][-1]), "damaged": int(t["f_damage[1]"][-1]),
             "final": sigma[-1], "falls": falls, "wall": wall, **variables}
@@ -116,26 +117,28 @@ def main():
         f.write("# The bar pulled apart: tables\n\nWritten by `examples/bar/study.py"
                 f"{' --quick' if args.quick else ''}` (2-core machine).  Dissipated = work of "
                 "the grips less the strain and kinetic energy, per unit cross-section; "
-                "'model' = the crack band's own account (fix sph/damage, value 4); "
+                "'model' = the crack band's own account (fix sph/damage, value 4); stored = the "
+                "strain energy left at the end of the pull; "
                 "kinetic / work = the largest ratio during the pull.\n\n")
         f.write("## Crack band (G_f = 0.1 J/m^2) and the brittle rule, three resolutions\n\n"
                 "| model | dx (mm) | peak (Pa) | dissipated (J/m^2) | / G_f | model (J/m^2) | "
-                "kinetic / work | elongation at 70 / 50 / 30 % of the peak (um) | cracked | "
-                "wall (s) |\n|---|---|---|---|---|---|---|---|---|---|\n")
+                "stored (J/m^2) | kinetic / work | elongation at 70 / 50 / 30 % of the peak "
+                "(um) | cracked | wall (s) |\n|---|---|---|---|---|---|---|---|---|---|---|\n")
         for r in band + brittle:
             falls = " / ".join(f"{1e6 * r['falls'][q]:.1f}" for q in (0.7, 0.5, 0.3))
             ratio = f"{r['dissipated'] / 0.1:.3f}" if r["model"] == "softening" else "-"
             f.write(f"| {r['model']} | {r['dx'] * 1e3:g} | {r['peak']:.0f} | "
                     f"{r['dissipated']:.4f} | {ratio} | {r['own_account']:.4f} | "
-                    f"{r['kinetic']:.3f} | {falls} | {r['cracked']} | {r['wall']:.0f} |\n")
+                    f"{r['stored']:.4f} | {r['kinetic']:.3f} | {falls} | {r['cracked']} | "
+                    f"{r['wall']:.0f} |\n")
         f.write("\n## Sensitivity to the fracture energy (crack band, dx = 1 mm)\n\n"
                 "| G_f (J/m^2) | 2 l_ch (m) | peak (Pa) | dissipated (J/m^2) | / G_f | "
-                "kinetic / work | wall (s) |\n|---|---|---|---|---|---|---|\n")
+                "stored / G_f | kinetic / work | wall (s) |\n|---|---|---|---|---|---|---|---|\n")
         for r in sensitivity:
             lch = 4.0e6 * r["energy"] / 4.0e3 ** 2
             f.write(f"| {r['energy']:g} | {2 * lch:.3g} | {r['peak']:.0f} | "
                     f"{r['dissipated']:.4f} | {r['dissipated'] / r['energy']:.3f} | "
-                    f"{r['kinetic']:.3f} | {r['wall']:.0f} |\n")
+                    f"{r['stored'] / r['energy']:.3f} | {r['kinetic']:.3f} | {r['wall']:.0f} |\n")
         f.write(f"\n![load-elongation](images/{plot.name})\n")
     print(f"wrote {doc / 'fracture_bar.md'} and {plot}")
 

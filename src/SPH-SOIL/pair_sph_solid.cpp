@@ -1101,7 +1101,7 @@ void PairSPHSolid::tally_strain_energy()
 }
 
 /* ----------------------------------------------------------------------
-   elastic energy of local atom i: that of the stress it carries
+   elastic energy of local atom i: what it gives back unloading at its present damage
 ------------------------------------------------------------------------- */
 
 double PairSPHSolid::strain_energy(int i) const
@@ -1112,7 +1112,8 @@ double PairSPHSolid::strain_energy(int i) const
   if (domain->dimension == 2) degrade_tension<2>(atom->smd_stress[i], d, carried);
   else degrade_tension<3>(atom->smd_stress[i], d, carried);
   return atom->rmass[i] / atom->rho[i] *
-      strain_energy_density(carried, m.bulk_modulus(), m.shear_modulus());
+      damaged_strain_energy_density(carried, atom->smd_stress[i], m.bulk_modulus(),
+                                    m.shear_modulus());
 }
 
 /* ---------------------------------------------------------------------- */

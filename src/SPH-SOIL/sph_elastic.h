@@ -82,15 +82,32 @@ namespace SPHSoil {
       sigma[c] += intact_fraction * (rotated[c] - sigma[c] + strain_increment[c]);
   }
 
-  // Energy per unit volume of an elastic stress state: p^2 / (2K) + s:s / (4G), with p the
-  // mean stress and s the deviator.
+  // Half the work of stress sigma on the elastic strain of stress strain_of, C^-1 strain_of:
+  // p_a p_b / (2K) + s_a:s_b / (4G), p the mean stresses and s the deviators.
+  inline double stress_work_density(const double sigma[6], const double strain_of[6],
+                                    double bulk, double shear)
+  {
+    const double pa = trace(sigma) / 3.0, pb = trace(strain_of) / 3.0;
+    double dev = 0.0;
+    for (int c = 0; c < 3; c++) dev += (sigma[c] - pa) * (strain_of[c] - pb);
+    for (int c = 3; c < 6; c++) dev += 2.0 * sigma[c] * strain_of[c];
+    return 0.5 * pa * pb / bulk + 0.25 * dev / shear;
+  }
+
+  // Energy per unit volume of an elastic stress state: p^2 / (2K) + s:s / (4G).
   inline double strain_energy_density(const double sigma[6], double bulk, double shear)
   {
-    const double p = trace(sigma) / 3.0;
-    const double sxx = sigma[XX] - p, syy = sigma[YY] - p, szz = sigma[ZZ] - p;
-    const double dev2 = sxx * sxx + syy * syy + szz * szz +
-        2.0 * (sigma[XY] * sigma[XY] + sigma[XZ] * sigma[XZ] + sigma[YZ] * sigma[YZ]);
-    return 0.5 * p * p / bulk + 0.25 * dev2 / shear;
+    return stress_work_density(sigma, sigma, bulk, shear);
+  }
+
+  // Energy per unit volume that a damaged particle gives back when it unloads at its present
+  // damage: half the work of the stress it carries on its strain, which the effective
+  // stress holds (sigma_eff = C eps); (1 - d) E eps^2 / 2 in uniaxial tension, where the
+  // energy of the carried stress alone, (1 - d)^2 E eps^2 / 2, misses a share d.
+  inline double damaged_strain_energy_density(const double carried[6], const double effective[6],
+                                              double bulk, double shear)
+  {
+    return stress_work_density(carried, effective, bulk, shear);
   }
 
   // Shrinkage loading (paper section 3).  A linear shrinkage increment d(eps_s) adds an
