@@ -1111,6 +1111,7 @@ double PairSPHSolid::strain_energy(int i) const
   double carried[6];
   if (domain->dimension == 2) degrade_tension<2>(atom->smd_stress[i], d, carried);
   else degrade_tension<3>(atom->smd_stress[i], d, carried);
+  // per current volume: the stress is Cauchy's, whose power sigma:D is per current volume
   return atom->rmass[i] / atom->rho[i] *
       damaged_strain_energy_density(carried, atom->smd_stress[i], m.bulk_modulus(),
                                     m.shear_modulus());

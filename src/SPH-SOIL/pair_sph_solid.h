@@ -66,7 +66,7 @@ class PairSPHSolid : public Pair {
   double smoothing_length() const { return kernel.smoothing_length(); }
   double particle_spacing() const { return spacing; }
   double max_sound_speed() const;
-  double strain_energy(int i) const;    // of local atom i, from the stress it carries
+  double strain_energy(int i) const;    // of local atom i, what it gives back unloading
   // kinetic over strain energy of a group (all ranks), the measure of how quasi-static a run
   // is; a group that moves with no strain energy counts as 'moving' (returned)
   double kinetic_over_strain_energy(int groupbit, double moving) const;

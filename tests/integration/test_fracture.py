@@ -71,10 +71,12 @@ def test_crack_band_energy_is_the_same_at_every_resolution(crack_band_bars):
         # broken through: the bar no longer carries load
         assert abs(r["t"]["v_sigma"][-1]) < 0.05 * WEAK
         energies.append(r["dissipated"])
+        # a guard while the target of 5 % (the expected failure below) is missed
+        assert r["dissipated"] == pytest.approx(G_F, rel=0.15)
     assert max(energies) / min(energies) < 1.05
 
 
-@pytest.mark.xfail(strict=True, reason="under cut yes the crack stalls between two cracked "
+@pytest.mark.xfail(strict=True, raises=AssertionError, reason="under cut yes the crack stalls between two cracked "
                    "particles and still stores 0.23 to 0.26 G_f at the end of the pull; the "
                    "bar dissipates 0.86 to 0.89 G_f (doc/fracture.md, issue 10)")
 def test_crack_band_dissipates_the_fracture_energy_at_every_resolution(crack_band_bars):
