@@ -12,8 +12,9 @@ from sphsoil.lammps_output import dump_frames
 MOULD_2D = (EXAMPLES / "desiccation" / "in.desiccation2d").read_text().split("# the drying:")[0]
 HALF = 1200    # steps: damage starts near step 700 in this loading
 
-SETTINGS = {"h": 0.004, "ramp": 0.004, "settle": 0.001, "strain": 0.004, "images": "no",
-            "dumps": "no"}
+# the control as the second half below gives it (the example's default may change)
+SETTINGS = {"h": 0.004, "ramp": 0.004, "settle": 0.001, "strain": 0.004, "control": 0.01,
+            "images": "no", "dumps": "no"}
 STATE = ("dump final soil custom 1 final.dump id x y vx vy c_props[*] c_more[*]\n"
          "dump_modify final sort id format float %.17g\n")
 MORE = "compute more soil property/atom rho sxy syz sxz\n"
