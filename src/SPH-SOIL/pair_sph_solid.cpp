@@ -1113,8 +1113,7 @@ double PairSPHSolid::strain_energy(int i) const
   else degrade_tension<3>(atom->smd_stress[i], d, carried);
   // per current volume: the stress is Cauchy's, whose power sigma:D is per current volume
   return atom->rmass[i] / atom->rho[i] *
-      damaged_strain_energy_density(carried, atom->smd_stress[i], m.bulk_modulus(),
-                                    m.shear_modulus());
+      stress_work_density(carried, atom->smd_stress[i], m.bulk_modulus(), m.shear_modulus());
 }
 
 /* ---------------------------------------------------------------------- */

@@ -83,7 +83,11 @@ namespace SPHSoil {
   }
 
   // Half the work of stress sigma on the elastic strain of stress strain_of, C^-1 strain_of:
-  // p_a p_b / (2K) + s_a:s_b / (4G), p the mean stresses and s the deviators.
+  // p_a p_b / (2K) + s_a:s_b / (4G), p the mean stresses and s the deviators.  With the
+  // stress a damaged particle carries and its effective stress (sigma_eff = C eps), the
+  // energy it gives back unloading at its present damage: (1 - d) E eps^2 / 2 in uniaxial
+  // tension, where the energy of the carried stress alone, (1 - d)^2 E eps^2 / 2, misses a
+  // share d.
   inline double stress_work_density(const double sigma[6], const double strain_of[6],
                                     double bulk, double shear)
   {
@@ -98,16 +102,6 @@ namespace SPHSoil {
   inline double strain_energy_density(const double sigma[6], double bulk, double shear)
   {
     return stress_work_density(sigma, sigma, bulk, shear);
-  }
-
-  // Energy per unit volume that a damaged particle gives back when it unloads at its present
-  // damage: half the work of the stress it carries on its strain, which the effective
-  // stress holds (sigma_eff = C eps); (1 - d) E eps^2 / 2 in uniaxial tension, where the
-  // energy of the carried stress alone, (1 - d)^2 E eps^2 / 2, misses a share d.
-  inline double damaged_strain_energy_density(const double carried[6], const double effective[6],
-                                              double bulk, double shear)
-  {
-    return stress_work_density(carried, effective, bulk, shear);
   }
 
   // Shrinkage loading (paper section 3).  A linear shrinkage increment d(eps_s) adds an

@@ -181,37 +181,36 @@ TEST(TensionOnly, CompressionKeepsTheIntactStress)
 TEST(TensionOnly, StoredEnergyIsHalfTheCarriedStressOnTheStrain)
 {
   const double nu = 0.2, K = E / (3.0 * (1.0 - 2.0 * nu)), G = E / (2.0 * (1.0 + nu));
-  const double d = 0.75, sig = 3000.0;
+  // 1/2 carried : eps, eps = ((1 + nu) sigma_eff - nu tr(sigma_eff) I) / E
+  auto half_work = [nu](const double carried[6], const double eff[6]) {
+    const double trace_eff = eff[XX] + eff[YY] + eff[ZZ];
+    double work = 0.0;
+    for (int c = 0; c < 6; c++) {
+      const double strain = ((1.0 + nu) * eff[c] - (c < 3 ? nu * trace_eff : 0.0)) / E;
+      work += (c < 3 ? 1.0 : 2.0) * carried[c] * strain;
+    }
+    return 0.5 * work;
+  };
+  const double d = 0.75, sig = 3000.0, scale = 5000.0 * 5000.0 / E;
   const double axis[3] = {0.3, -1.0, 0.6};
   double Q[3][3], eff[6], carried[6];
   rotation(axis, 0.9, Q);
   const double uniaxial[3] = {sig, 0.0, 0.0};
   rotated_diagonal(uniaxial, Q, eff);
   degrade_tension<3>(eff, d, carried);
-  EXPECT_NEAR(damaged_strain_energy_density(carried, eff, K, G),
-              (1.0 - d) * sig * sig / (2.0 * E), 1e-12 * sig * sig / E);
+  EXPECT_NEAR(stress_work_density(carried, eff, K, G), (1.0 - d) * sig * sig / (2.0 * E),
+              1e-12 * scale);
   // the energy of the carried stress alone misses a share d of it
   EXPECT_NEAR(strain_energy_density(carried, K, G), (1.0 - d) * (1.0 - d) * sig * sig / (2.0 * E),
-              1e-12 * sig * sig / E);
+              1e-12 * scale);
 
-  const double closed[3] = {-1.0, -2000.0, -5000.0};
-  rotated_diagonal(closed, Q, eff);
-  degrade_tension<3>(eff, 1.0, carried);
-  EXPECT_NEAR(damaged_strain_energy_density(carried, eff, K, G), strain_energy_density(eff, K, G),
-              1e-12 * 5000.0 * 5000.0 / E);
-
-  // mixed: tension along one axis, compression along the others
-  const double mixed[3] = {3000.0, -2000.0, -5000.0};
-  rotated_diagonal(mixed, Q, eff);
-  degrade_tension<3>(eff, d, carried);
-  double strain[6];
-  const double trace_eff = eff[XX] + eff[YY] + eff[ZZ];
-  for (int c = 0; c < 6; c++) strain[c] = (1.0 + nu) * eff[c] / E;
-  for (int c = 0; c < 3; c++) strain[c] -= nu * trace_eff / E;
-  double work = 0.0;
-  for (int c = 0; c < 6; c++) work += (c < 3 ? 1.0 : 2.0) * carried[c] * strain[c];
-  EXPECT_NEAR(damaged_strain_energy_density(carried, eff, K, G), 0.5 * work,
-              1e-12 * 5000.0 * 5000.0 / E);
+  // closed (wholly compressive), and tension along one axis with compression along the others
+  const double closed[3] = {-1.0, -2000.0, -5000.0}, mixed[3] = {3000.0, -2000.0, -5000.0};
+  for (const double *state : {closed, mixed}) {
+    rotated_diagonal(state, Q, eff);
+    degrade_tension<3>(eff, d, carried);
+    EXPECT_NEAR(stress_work_density(carried, eff, K, G), half_work(carried, eff), 1e-12 * scale);
+  }
 }
 
 TEST(TensionOnly, InPlaneOnlyIn2D)
