@@ -39,9 +39,10 @@ using namespace FixConst;
 using namespace SPHSoil;
 
 namespace {
-// l_c = 1.7 dp: the width over which a crack dissipates, measured on a bar pulled apart at
-// three resolutions (doc/fracture.md)
-constexpr double DEFAULT_BAND_FACTOR = 1.7;
+// l_c = 2 dp: under cut through a crack between two particle layers softens both of them
+// to the end, and the bar pulled apart at three resolutions dissipates G_f with this width
+// (doc/fracture.md)
+constexpr double DEFAULT_BAND_FACTOR = 2.0;
 constexpr double MAX_BAND_FACTOR = 100.0;
 // below two spacings the average of the nonlocal onset is over too few particles to differ
 // from the particle's own stress
@@ -146,8 +147,12 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
   if (model == Model::SOFTENING && residual_given)
     error->all(FLERR, "Fix sph/damage: 'residual' belongs to model brittle; the softening "
                "model keeps the compressive part of a cracked particle's stress");
-  // the paper's rule cuts nothing unless asked; the crack band cuts pairs unless told not to
-  if (cut_pairs < 0) cut_pairs = model == Model::SOFTENING ? 1 : 0;
+  // the paper's rule cuts nothing unless asked; the crack band cuts pairs, seen past its
+  // own cut, unless told otherwise (under cut yes its crack stalls: doc/fracture.md)
+  if (cut_pairs < 0) {
+    cut_pairs = model == Model::SOFTENING ? 1 : 0;
+    see_through_own_cut = model == Model::SOFTENING;
+  }
   effective_stress = model == Model::SOFTENING;
 
   // the atoms' stress means one thing in a run: both models at once are refused

@@ -13,17 +13,18 @@
 // open = sigma_1 / sigma_t (at most 1), sigma_1 the largest principal effective stress;
 // under the paper's rule c = d, a failed particle being a crack.
 //
-// Particle a sees its neighbour b with the weight w_ab = 1 - max(c_b, X_ab), where
-// the crossing X_ab is the cut of a crack between them: both particles see the cut rise
-// towards the other along the gradient g_a = sum_b V_b (c_b - c_a) grad_a W_ab, and it
-// carries the smaller of the two particles' largest neighbouring cut.  The first pass
-// (velocity gradient, density rate, moment matrix) and the force pass use the same weights,
-// so the forces stay conservative: an intact particle next to an open crack interacts with
-// its own side only, both passes alike.  A crack that runs between two cracked particles
-// is then seen by neither: their strain stops following the opening, and they can stall
-// with part of their strength left.  Under fix sph/damage's cut through a particle sees
-// past its own cut, w_ab = 1 - (1 - c_a) max(c_b, X_ab): a cracked particle keeps both
-// faces and its cracked neighbours in view and softens to the end (doc/fracture.md).
+// Under fix sph/damage's cut through (the crack band's default) particle a sees its
+// neighbour b with the weight w_ab = 1 - (1 - c_a) max(c_b, X_ab), where the crossing X_ab
+// is the cut of a crack between them: both particles see the cut rise towards the other
+// along the gradient g_a = sum_b V_b (c_b - c_a) grad_a W_ab, and it carries the smaller of
+// the two particles' largest neighbouring cut.  The first pass (velocity gradient, density
+// rate, moment matrix) and the force pass use the same weights, so the forces stay
+// conservative: an intact particle next to an open crack interacts with its own side only,
+// both passes alike, while a cracked particle sees past its own cut, keeps both faces and
+// its cracked neighbours in view and softens to the end.  Under cut yes,
+// w_ab = 1 - max(c_b, X_ab): a crack that runs between two cracked particles is then seen
+// by neither, their strain stops following the opening, and they can stall with part of
+// their strength left (doc/fracture.md).
 
 #ifndef LMP_SPH_SOIL_CRACK_H
 #define LMP_SPH_SOIL_CRACK_H

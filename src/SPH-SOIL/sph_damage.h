@@ -76,9 +76,9 @@ namespace SPHSoil {
   // A particle counts as cracked once it has lost this share of its strength: under the
   // paper's rule its damage, under the crack band 1 - sigma / sigma_t of its band
   // (CrackBand::softened_share), under the linear law the same crack opening at any spacing.
-  // The crack band's damage is not: with the default band of 1.7 dx, d = 0.99 leaves 6 % of
-  // the strength at dx = 1 mm and 19 % at 0.25 mm for the paper's soil at G_f = 0.02 J/m^2,
-  // 60 % at 1 mm for G_f = 0.5.
+  // The crack band's damage is not: with the default band of 2.0 dx, d = 0.99 leaves 5 % of
+  // the strength at dx = 1 mm and 17 % at 0.25 mm for the paper's soil at G_f = 0.02 J/m^2,
+  // 56 % at 1 mm for G_f = 0.5.
   constexpr double CRACKED_SHARE = 0.99;
 
   class CrackBand {

@@ -111,7 +111,7 @@ CASES = {
                                        r"Fix sph/damage dmg: no fracture energy for atom type 1"),
     "damage band that snaps back": (dict(extra="fix dmg all sph/damage strength 1 4000 energy 1 1e-6"),
                                     r"crack band of atom type 1 would snap back: its width l_c = "
-                                    r"0\.0017 \(band 1\.7 x dp\) must be below 2 l_ch"),
+                                    r"0\.002 \(band 2 x dp\) must be below 2 l_ch"),
     "damage residual with the crack band": (dict(extra="fix dmg all sph/damage strength 1 4000 "
                                                        "energy 1 0.5 residual keep"),
                                             r"'residual' belongs to model brittle"),

@@ -133,15 +133,16 @@ def test_a_crack_that_wanders_is_as_deep_as_its_path(dim):
 @pytest.mark.parametrize("model, counted", [("brittle", 2), ("softening", 1)])
 def test_a_crack_band_is_cracked_once_it_has_lost_its_strength(model, counted):
     """A through crack at d = 1 counts under both models, one at d = 0.995 only under the
-    paper's rule (d >= 0.99): under the crack band (G_f = 0.1 J/m^2, band 1.7 mm) it still
-    carries 13 % of its strength, 1 - (kappa - kappa_0) / (kappa_f - kappa_0) with
+    paper's rule (d >= 0.99): under the crack band (G_f = 0.1 J/m^2, the default band of
+    2.0 dx = 2 mm) it still carries 11 % of its strength,
+    1 - (kappa - kappa_0) / (kappa_f - kappa_0) with
     kappa = kappa_f kappa_0 / (kappa_f - d (kappa_f - kappa_0)).  Fix sph/damage counts its
     cracked particles alike."""
     fix = ("fix damage all sph/damage model brittle" if model == "brittle"
            else "fix damage all sph/damage energy * 0.1")
-    kappa0, kappa_f = 4000 / 4e6, 2 * 0.1 / 1.7e-3 / 4000
+    kappa0, kappa_f = 4000 / 4e6, 2 * 0.1 / 2.0e-3 / 4000
     kappa = kappa_f * kappa0 / (kappa_f - 0.995 * (kappa_f - kappa0))
-    assert 1 - (kappa - kappa0) / (kappa_f - kappa0) == pytest.approx(0.13, abs=0.01)
+    assert 1 - (kappa - kappa0) / (kappa_f - kappa0) == pytest.approx(0.11, abs=0.01)
     full, _, full_particles, full_lost = measure(2, [(10, ROWS)], extra=fix, fix_cracked=True)
     partial, _, partial_particles, partial_lost = measure(2, [(10, ROWS)], extra=fix,
                                                           damage_value=0.995, fix_cracked=True)
@@ -152,7 +153,7 @@ def test_a_crack_band_is_cracked_once_it_has_lost_its_strength(model, counted):
     expected = 0.995 if model == "brittle" else (kappa - kappa0) / (kappa_f - kappa0)
     assert full_lost.size == ROWS and np.all(full_lost == 1.0)
     assert np.allclose(partial_lost, expected, rtol=1e-9), (partial_lost, expected)
-    # open s: cracked from a share s of the strength lost, on both sides of the band's 0.87
+    # open s: cracked from a share s of the strength lost, on both sides of the band's 0.89
     for share, count in ((0.85, 1), (0.9, counted - 1)):
         vector, _ = measure(2, [(10, ROWS)], extra=fix, damage_value=0.995,
                             keywords=f"open {share}")

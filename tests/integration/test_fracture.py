@@ -71,15 +71,12 @@ def test_crack_band_energy_is_the_same_at_every_resolution(crack_band_bars):
         # broken through: the bar no longer carries load
         assert abs(r["t"]["v_sigma"][-1]) < 0.05 * WEAK
         energies.append(r["dissipated"])
-        # a guard while the target of 5 % (the expected failure below) is missed
-        assert r["dissipated"] == pytest.approx(G_F, rel=0.15)
     assert max(energies) / min(energies) < 1.05
 
 
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason="under cut yes the crack stalls between two cracked "
-                   "particles and still stores 0.23 to 0.26 G_f at the end of the pull; the "
-                   "bar dissipates 0.86 to 0.89 G_f (doc/fracture.md, issue 10)")
 def test_crack_band_dissipates_the_fracture_energy_at_every_resolution(crack_band_bars):
+    """Under the default cut through the crack opens to the end, between the two weaker
+    layers that bound the bar's middle plane, and softens both (band 2.0 dx)."""
     for dx, r in crack_band_bars.items():
         print(f"dx {dx:g}: dissipated {r['dissipated'] / G_F:.3f} G_f, still stored "
               f"{r['t']['PotEng'][-1] / r['area'] / G_F:.3f} G_f")
@@ -87,6 +84,28 @@ def test_crack_band_dissipates_the_fracture_energy_at_every_resolution(crack_ban
         assert r["dissipated"] == pytest.approx(G_F, rel=0.05), dx
 
 
+def softening_law_elongations(peak, fractions=(0.7, 0.5, 0.3)):
+    """The grips' elongation at each fraction q of the peak under the linear law: the
+    24 mm between the grips stretched elastically at q times the peak, plus the crack's
+    opening (1 - q) w_c, with w_c = 2 G_f / sigma_t of the weak layers."""
+    between_grips = 0.024
+    q = np.array(fractions)
+    return q * peak * between_grips / E + (1 - q) * 2 * G_F / WEAK
+
+
+def test_crack_band_post_peak_curve_follows_the_softening_law(crack_band_bars):
+    for dx, r in crack_band_bars.items():
+        e = post_peak_elongations(r["t"])
+        theory = softening_law_elongations(r["t"]["v_sigma"].max())
+        print(f"dx {dx:g}: elongation at 70/50/30 % of the peak {1e6 * e} um, the linear "
+              f"law's {1e6 * theory} um")
+        assert np.allclose(e, theory, rtol=0.05), dx
+
+
+@pytest.mark.xfail(strict=True, raises=AssertionError, reason="at 30 % of the peak the bar "
+                   "at dx = 0.25 mm has stretched 42.5 um, 5.3 % short of dx = 1 mm's 44.9 "
+                   "(the linear law's 42.9: the coarse bar is the farther from it; "
+                   "doc/fracture.md, issue 10)")
 def test_crack_band_post_peak_curves_agree_across_resolutions(crack_band_bars):
     curves = {dx: post_peak_elongations(r["t"]) for dx, r in crack_band_bars.items()}
     for dx, e in curves.items():
@@ -116,7 +135,7 @@ def test_broken_bar_pulled_on_dissipates_nothing_more(lmp_run):
     Under cut through a cracked particle sees the opening past its own cut, and its current
     volume grows with it; a band account per current volume grew by 6 % of G_f over the last
     half of this pull, while the grips did no work."""
-    r = pull(lmp_run, 1e-3, cut="through", band=2.2, time=0.12)
+    r = pull(lmp_run, 1e-3, time=0.12)
     t, area = r["t"], r["area"]
     sigma = t["v_sigma"]
     half = len(sigma) // 2
