@@ -115,6 +115,24 @@ def test_crack_band_state_agrees_on_one_two_and_three_ranks(lmp_run):
             assert np.abs(other[c] - reference[c]).max() <= 1e-8 * stress_scale, (nprocs, grid, c)
 
 
+def test_openmp_crack_band_agrees(lmp_run):
+    """The crack band on two threads against the serial styles: the threads split the crack
+    scan and both pair passes by pairs, and only reorder sums."""
+    reference = final_state(lmp_run, 1, "on", "yes", damage=CRACK_BAND)
+    assert (reference["c_s[11]"] >= 0.99).sum() > 0
+    threaded = final_state(lmp_run, 1, "on", "yes", damage=CRACK_BAND,
+                           extra_args=("-sf", "omp", "-pk", "omp", "2"))
+    log = (lmp_run.workdir / "log.lammps").read_text()
+    assert "pair sph/solid/omp" in log and "set 2 OpenMP thread(s) per MPI task" in log
+    stress_scale = max(np.abs(reference[c]).max() for c in ("c_s[1]", "c_s[3]", "c_s[4]"))
+    assert np.abs(threaded["c_s[11]"] - reference["c_s[11]"]).max() <= 1e-8
+    for c in ("xu", "yu", "zu"):
+        assert np.abs(threaded[c] - reference[c]).max() <= 1e-8 * np.abs(reference[c]).max()
+    for k in range(1, 7):
+        c = f"c_s[{k}]"
+        assert np.abs(threaded[c] - reference[c]).max() <= 1e-8 * stress_scale, c
+
+
 # the same crack band with the nonlocal onset: its average reaches across ranks through the
 # ghosts of its own neighbour list
 NONLOCAL_CRACK_BAND = ("comm_modify cutoff 0.004\n"

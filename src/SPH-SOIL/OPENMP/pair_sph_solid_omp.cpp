@@ -15,16 +15,28 @@
 #include "force.h"
 #include "memory.h"
 #include "neigh_list.h"
+#include "neighbor.h"
 #include "suffix.h"
 
 #include "omp_compat.h"
 
 using namespace LAMMPS_NS;
 
+namespace {
+int this_thread()
+{
+#if defined(_OPENMP)
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
+}    // namespace
+
 /* ---------------------------------------------------------------------- */
 
 PairSPHSolidOMP::PairSPHSolidOMP(LAMMPS *lmp) :
-    PairSPHSolid(lmp), ThrOMP(lmp, THR_PAIR), thread_nmax(0)
+    PairSPHSolid(lmp), ThrOMP(lmp, THR_PAIR), thread_nmax(0), split_build_step(-1)
 {
   suffix_flag |= Suffix::OMP;
   respa_enable = 0;
@@ -63,21 +75,50 @@ void PairSPHSolidOMP::grow_thread_arrays(int nthreads)
   }
 }
 
+/* ----------------------------------------------------------------------
+   the list's atoms split among the threads by their pairs, not by their
+   number: a half list holds its pairs unevenly (57 % of them in the first
+   half of the atoms of bench/'s 64,000-particle block), and an even split
+   leaves one thread waiting for the other in every pair pass
+------------------------------------------------------------------------- */
+
+void PairSPHSolidOMP::split_list_by_pairs(int nthreads)
+{
+  const int inum = list->inum;
+  if (split_build_step == neighbor->lastcall && (int) pair_split.size() == nthreads + 1 &&
+      pair_split[nthreads] == inum)
+    return;
+  split_build_step = neighbor->lastcall;
+  pair_split.assign(nthreads + 1, inum);
+  pair_split[0] = 0;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  // an atom's own work (its sums, its row) counts as one pair
+  bigint total = 0;
+  for (int ii = 0; ii < inum; ii++) total += numneigh[ilist[ii]] + 1;
+  bigint done = 0;
+  int t = 1;
+  for (int ii = 0; ii < inum && t < nthreads; ii++) {
+    done += numneigh[ilist[ii]] + 1;
+    while (t < nthreads && done * nthreads >= total * t) pair_split[t++] = ii + 1;
+  }
+}
+
 /* ---------------------------------------------------------------------- */
 
 void PairSPHSolidOMP::gradient_loops()
 {
   const int nthreads = comm->nthreads;
-  const int inum = list->inum;
   const int nclear = first_pass_atoms();
   grow_thread_arrays(nthreads);
+  split_list_by_pairs(nthreads);
 
 #if defined(_OPENMP)
-#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(inum, nclear)
+#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(nclear)
 #endif
   {
-    int ifrom, ito, tid;
-    loop_setup_thr(ifrom, ito, tid, inum, nthreads);
+    const int tid = this_thread();
+    const int ifrom = pair_split[tid], ito = pair_split[tid + 1];
     double **rows = tid == 0 ? scratch : thread_rows[tid - 1];
     double *drho = tid == 0 ? atom->drho : thread_drho[tid - 1];
     // every thread clears its own copy, the first thread the pair's, so all start together
@@ -107,16 +148,16 @@ void PairSPHSolidOMP::crack_scan_loops()
 {
   static_assert(NCRACK_FIELD <= NFIRST_PASS, "a crack field row fits a first-pass row");
   const int nthreads = comm->nthreads;
-  const int inum = list->inum;
   const int nclear = first_pass_atoms();
   grow_thread_arrays(nthreads);
+  split_list_by_pairs(nthreads);
 
 #if defined(_OPENMP)
-#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(inum, nclear)
+#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(nclear)
 #endif
   {
-    int ifrom, ito, tid;
-    loop_setup_thr(ifrom, ito, tid, inum, nthreads);
+    const int tid = this_thread();
+    const int ifrom = pair_split[tid], ito = pair_split[tid + 1];
     double **field = tid == 0 ? crack_field : thread_rows[tid - 1];
     clear_crack_field(0, nclear, field);
     scan_crack_pairs(ifrom, ito, field);
@@ -176,15 +217,14 @@ void PairSPHSolidOMP::compute(int eflag, int vflag)
   prepare_force_terms();
 
   const int nall = atom->nlocal + atom->nghost;
-  const int nthreads = comm->nthreads;
-  const int inum = list->inum;
+  split_list_by_pairs(comm->nthreads);
 
 #if defined(_OPENMP)
 #pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag)
 #endif
   {
-    int ifrom, ito, tid;
-    loop_setup_thr(ifrom, ito, tid, inum, nthreads);
+    const int tid = this_thread();
+    const int ifrom = pair_split[tid], ito = pair_split[tid + 1];
     ThrData *thr = fix->get_thr(tid);
     thr->timer(Timer::START);
     ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, thr);

@@ -41,7 +41,12 @@ class PairSPHSolidOMP : public PairSPHSolid, public ThrOMP {
   std::vector<double **> thread_rows;
   std::vector<double *> thread_drho;
   int thread_nmax;
+  // thread t runs the list's atoms [pair_split[t], pair_split[t+1]): equal shares of the
+  // pairs, set for the list built at step split_build_step
+  std::vector<int> pair_split;
+  bigint split_build_step;
 
+  void split_list_by_pairs(int nthreads);
   void threaded_over_local_atoms(void (PairSPHSolidOMP::*loop)(int, int));
   void grow_thread_arrays(int nthreads);
   void free_thread_arrays();
