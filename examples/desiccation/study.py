@@ -1,11 +1,14 @@
 #!/usr/bin/env python3
-"""Thickness study of the desiccation mould: runs h = 4, 8, 12 mm (3D or the 2D section),
-then writes a table and a plot of crack count and spacing against h, with the crack
-pictures, into doc/.
+"""Thickness and resolution study of the desiccation mould: runs h = 4, 8, 12 mm (3D or the
+2D section) at one or more particle spacings, then writes into doc/ a table and a plot of
+crack count and spacing against h for each spacing, with the crack pictures, and with more
+than one spacing a table of the same measures against dx.
 
     /usr/bin/python3 study.py --dim 3 --dx 1e-3 --np 2          # coarse 3D, ~20 min
     /usr/bin/python3 study.py --dim 2 --dx 0.5e-3               # 2D section, ~2 min
     /usr/bin/python3 study.py --dim 3 --dx 0.5e-3 --np 2        # the paper's resolution, hours
+    /usr/bin/python3 study.py --dim 2 --h 0.008 --dx 1e-3 0.5e-3 0.25e-3 --jobs 2
+                                                   # resolution study, ~40 min on 2 cores
 
 Needs the build (build/lmp) and Debian's python3-numpy and python3-matplotlib.
 """
@@ -13,10 +16,10 @@ Needs the build (build/lmp) and Debian's python3-numpy and python3-matplotlib.
 import argparse
 import os
 import pathlib
-import shutil
 import subprocess
 import sys
 import time
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
@@ -28,11 +31,11 @@ from sphsoil.lammps_output import dump_frames, loop_times  # noqa: E402
 from sphsoil.pictures import layer_pictures  # noqa: E402
 
 
-def run_case(lmp, args, h, folder):
+def run_case(lmp, args, h, dx, folder):
     folder.mkdir(parents=True, exist_ok=True)
     script = HERE / ("in.desiccation" if args.dim == 3 else "in.desiccation2d")
     cmd = [lmp, "-in", str(script), "-log", "log.lammps", "-screen", "none", "-nocite",
-           "-var", "h", str(h), "-var", "dx", str(args.dx), "-var", "rule", args.rule,
+           "-var", "h", str(h), "-var", "dx", str(dx), "-var", "rule", args.rule,
            "-var", "ramp", str(args.ramp), "-var", "settle", str(args.settle)]
     for setting in args.set:
         name, value = setting.split("=", 1)
@@ -46,7 +49,7 @@ def run_case(lmp, args, h, folder):
     last = np.loadtxt(folder / "cracks.dat")[-1]
     natoms = next(int(l.split()[1]) for l in open(folder / "log.lammps")
                   if l.startswith("Created") and "atoms" in l)
-    return {"h": h, "cracks": int(last[2]), "spacing": last[3], "damaged": last[4],
+    return {"h": h, "dx": dx, "cracks": int(last[2]), "spacing": last[3], "damaged": last[4],
             "uplift": last[5], "through": int(last[6]), "mean_gap": last[7], "spread": last[8],
             "debonded": last[9], "wall": wall, "loop": sum(loop_times(folder / "log.lammps")),
             "soil_particles": natoms}
@@ -55,12 +58,13 @@ def run_case(lmp, args, h, folder):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--dim", type=int, default=3, choices=[2, 3])
-    parser.add_argument("--dx", type=float, default=1e-3)
+    parser.add_argument("--dx", type=float, nargs="+", default=[1e-3])
     parser.add_argument("--h", type=float, nargs="+", default=[0.004, 0.008, 0.012])
     parser.add_argument("--rule", default="paper")
     parser.add_argument("--ramp", type=float, default=0.05)
     parser.add_argument("--settle", type=float, default=0.01)
     parser.add_argument("--np", type=int, default=1)
+    parser.add_argument("--jobs", type=int, default=1, help="cases run at once, each on --np ranks")
     parser.add_argument("--set", nargs="*", default=[], metavar="NAME=VALUE",
                         help="further -var settings of the input (model=brittle, energy=0.05, ...)")
     parser.add_argument("--lmp", default=str(ROOT / "build" / "lmp"))
@@ -68,25 +72,34 @@ def main():
     parser.add_argument("--doc", default=str(ROOT / "doc"))
     args = parser.parse_args()
 
-    tag = f"{args.dim}d_dx{args.dx * 1e3:g}mm_{args.rule}" + "".join(
-        f"_{setting.replace('=', '')}" for setting in args.set)
-    out = pathlib.Path(args.out) / tag
     doc = pathlib.Path(args.doc)
-    images = doc / "images"
-    images.mkdir(parents=True, exist_ok=True)
+    (doc / "images").mkdir(parents=True, exist_ok=True)
+    sets = "".join(f"_{setting.replace('=', '')}" for setting in args.set)
+    tags = {dx: f"{args.dim}d_dx{dx * 1e3:g}mm_{args.rule}{sets}" for dx in args.dx}
 
-    rows = []
-    for h in args.h:
-        folder = out / f"h{h * 1e3:g}mm"
-        print(f"running h = {h * 1e3:g} mm in {folder} ...", flush=True)
-        result = run_case(args.lmp, args, h, folder)
-        rows.append(result)
+    def case(h, dx):
+        folder = pathlib.Path(args.out) / tags[dx] / f"h{h * 1e3:g}mm"
+        print(f"running h = {h * 1e3:g} mm, dx = {dx * 1e3:g} mm in {folder} ...", flush=True)
+        result = run_case(args.lmp, args, h, dx, folder)
         frames = list(dump_frames(folder / "soil.dump"))
-        picture = images / f"cracks_{tag}_h{h * 1e3:g}mm.png"
-        layer_pictures(frames, args.dim, picture,
-                       title=f"{args.dim}D, h = {h * 1e3:g} mm, dx = {args.dx * 1e3:g} mm")
+        layer_pictures(frames, args.dim, doc / "images" / f"cracks_{tags[dx]}_h{h * 1e3:g}mm.png",
+                       title=f"{args.dim}D, h = {h * 1e3:g} mm, dx = {dx * 1e3:g} mm")
         print(f"  {result}", flush=True)
+        return result
 
+    # the finest spacings first: they take longest
+    cases = [(h, dx) for dx in sorted(args.dx) for h in args.h]
+    with ThreadPoolExecutor(args.jobs) as pool:
+        results = dict(zip(cases, pool.map(lambda c: case(*c), cases)))
+    # a thickness table needs thicknesses: one h at several dx is a resolution study only
+    if len(args.h) > 1 or len(args.dx) == 1:
+        for dx in args.dx:
+            write_thickness_table(args, dx, tags[dx], [results[(h, dx)] for h in args.h], doc)
+    if len(args.dx) > 1:
+        write_resolution_table(args, sets, results, doc)
+
+
+def write_thickness_table(args, dx, tag, rows, doc):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -100,16 +113,18 @@ def main():
     a2.set_xlabel("layer thickness h (mm)")
     a2.set_ylabel("mean crack spacing (mm)")
     a2.legend(fontsize=8)
-    fig.suptitle(f"{args.dim}D, dx = {args.dx * 1e3:g} mm, shrinkage rule {args.rule}")
+    fig.suptitle(f"{args.dim}D, dx = {dx * 1e3:g} mm, shrinkage rule {args.rule}")
     fig.tight_layout()
-    plot = images / f"trend_{tag}.png"
+    plot = doc / "images" / f"trend_{tag}.png"
     fig.savefig(plot, dpi=110)
+    plt.close(fig)
 
     table = doc / f"desiccation_{tag}.md"
     with open(table, "w") as f:
-        f.write(f"# Mould study: {args.dim}D, dx = {args.dx * 1e3:g} mm, rule {args.rule}\n\n")
-        f.write(f"Written by `examples/desiccation/study.py --dim {args.dim} --dx {args.dx:g} "
-                f"--rule {args.rule} --ramp {args.ramp:g} --settle {args.settle:g} --np {args.np}`.\n"
+        f.write(f"# Mould study: {args.dim}D, dx = {dx * 1e3:g} mm, rule {args.rule}\n\n")
+        f.write(f"Written by `examples/desiccation/study.py --dim {args.dim} --dx {dx:g} "
+                f"--rule {args.rule} --ramp {args.ramp:g} --settle {args.settle:g} --np {args.np}"
+                + (f" --set {' '.join(args.set)}" if args.set else "") + "`.\n"
                 "Measures of `compute sph/cracks` (see doc/compute_sph_cracks.rst) at the end of "
                 "the run, 5 % shrinkage.\n\n")
         f.write("| h (mm) | particles | cracks | through | mean gap (mm) | gap spread (mm) | "
@@ -122,9 +137,38 @@ def main():
                     f"{r['damaged']:.3f} | {r['uplift'] * 1e3:.3f} | {r['debonded'] * 1e3:.1f} | "
                     f"{r['wall']:.0f} |\n")
         f.write(f"\n![trend](images/{plot.name})\n\n")
-        for h in args.h:
-            f.write(f"![h = {h * 1e3:g} mm](images/cracks_{tag}_h{h * 1e3:g}mm.png)\n\n")
+        for r in rows:
+            f.write(f"![h = {r['h'] * 1e3:g} mm](images/cracks_{tag}_h{r['h'] * 1e3:g}mm.png)\n\n")
     print(f"wrote {table} and {plot}")
+
+
+def write_resolution_table(args, sets, results, doc):
+    """the measures against dx for each h, and how far the two finest spacings' mean gaps
+    differ (the convergence the study is for)"""
+    table = doc / f"desiccation_{args.dim}d_resolution_{args.rule}{sets}.md"
+    spacings = sorted(args.dx, reverse=True)
+    with open(table, "w") as f:
+        f.write(f"# Mould study: {args.dim}D, resolution, rule {args.rule}\n\n")
+        f.write(f"Written by `examples/desiccation/study.py --dim {args.dim} --h "
+                f"{' '.join(f'{h:g}' for h in args.h)} --dx {' '.join(f'{dx:g}' for dx in spacings)} "
+                f"--rule {args.rule} --ramp {args.ramp:g} --settle {args.settle:g} --np {args.np}"
+                + (f" --set {' '.join(args.set)}" if args.set else "") + "`.\n"
+                "Measures of `compute sph/cracks` at the end of the run, 5 % shrinkage.\n\n")
+        f.write("| h (mm) | dx (mm) | particles | cracks | through | mean gap (mm) | "
+                "gap spread (mm) | debonded (mm) | cracked fraction | wall time (s) |\n"
+                "|---|---|---|---|---|---|---|---|---|---|\n")
+        for h in args.h:
+            for dx in spacings:
+                r = results[(h, dx)]
+                f.write(f"| {h * 1e3:g} | {dx * 1e3:g} | {r['soil_particles']} | {r['cracks']} | "
+                        f"{r['through']} | {r['mean_gap'] * 1e3:.2f} | {r['spread'] * 1e3:.2f} | "
+                        f"{r['debonded'] * 1e3:.1f} | {r['damaged']:.3f} | {r['wall']:.0f} |\n")
+        f.write("\nMean gap of the two finest spacings, difference over the finer one's:\n\n")
+        for h in args.h:
+            coarse, fine = (results[(h, dx)]["mean_gap"] for dx in spacings[-2:])
+            change = f"{100 * abs(coarse - fine) / fine:.0f} %" if fine > 0 else "no gap at the finer"
+            f.write(f"- h = {h * 1e3:g} mm: {coarse * 1e3:.2f} against {fine * 1e3:.2f} mm, {change}\n")
+    print(f"wrote {table}")
 
 
 if __name__ == "__main__":
