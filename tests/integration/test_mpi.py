@@ -60,22 +60,35 @@ def final_state(lmp_run, nprocs, newton, correction, grid="* * *", extra_args=()
     return {k: v[order] for k, v in data.items()}
 
 
+def stress_scale_of(state):
+    return max(np.abs(state[c]).max() for c in ("c_s[1]", "c_s[3]", "c_s[4]"))
+
+
+def assert_agrees(other, reference, context, damage=False, stresses=True):
+    """other's final state is reference's to round-off: positions to 1e-8 of their largest,
+    the six stresses to 1e-8 of the reference's largest, the damage to 1e-8"""
+    if damage:
+        assert np.abs(other["c_s[11]"] - reference["c_s[11]"]).max() <= 1e-8, context
+    for c in ("xu", "yu", "zu"):
+        assert np.abs(other[c] - reference[c]).max() <= 1e-8 * np.abs(reference[c]).max(), context
+    if stresses:
+        scale = stress_scale_of(reference)
+        for k in range(1, 7):
+            c = f"c_s[{k}]"
+            assert np.abs(other[c] - reference[c]).max() <= 1e-8 * scale, (context, c)
+
+
 @pytest.mark.parametrize("correction", ["no", "yes"])
 def test_ranks_and_newton_agree(lmp_run, correction):
     reference = final_state(lmp_run, 1, "on", correction)
-    stress_scale = max(np.abs(reference[c]).max() for c in ("c_s[1]", "c_s[3]", "c_s[4]"))
-    assert stress_scale > 10.0    # the run did strain the block
+    assert stress_scale_of(reference) > 10.0    # the run did strain the block
     cases = ((2, "on", "2 1 1"), (2, "on", "1 1 2"), (3, "on", "3 1 1"), (3, "on", "1 3 1"),
              (1, "off", "* * *"), (2, "off", "* * *"), (3, "off", "1 1 3"))
     for nprocs, newton, grid in cases:
         other = final_state(lmp_run, nprocs, newton, correction, grid)
         for k in (8, 9, 10):
             assert np.array_equal(other[f"c_s[{k}]"], reference[f"c_s[{k}]"])
-        for c in ("xu", "yu", "zu"):
-            assert np.abs(other[c] - reference[c]).max() <= 1e-8 * np.abs(reference[c]).max()
-        for k in range(1, 7):
-            c = f"c_s[{k}]"
-            assert np.abs(other[c] - reference[c]).max() <= 1e-8 * stress_scale, (nprocs, grid, c)
+        assert_agrees(other, reference, (nprocs, newton, grid))
         assert np.abs(other["c_s[7]"] - reference["c_s[7]"]).max() <= 1e-8 * 1330    # density
 
 
@@ -84,16 +97,11 @@ def test_openmp_variant_agrees(lmp_run, ranks):
     """pair sph/solid/omp and fix sph/solid/omp on two threads (and on two ranks of two
     threads) against the serial styles: the threads only reorder sums."""
     reference = final_state(lmp_run, 1, "on", "yes")
-    stress_scale = max(np.abs(reference[c]).max() for c in ("c_s[1]", "c_s[3]", "c_s[4]"))
     threaded = final_state(lmp_run, ranks, "on", "yes", extra_args=("-sf", "omp", "-pk", "omp", "2"))
     log = (lmp_run.workdir / "log.lammps").read_text()
     assert "pair sph/solid/omp" in log and "set 2 OpenMP thread(s) per MPI task" in log
     assert "Fix sph/solid/omp" in log    # the fix's own threaded variant
-    for c in ("xu", "yu", "zu"):
-        assert np.abs(threaded[c] - reference[c]).max() <= 1e-8 * np.abs(reference[c]).max()
-    for k in range(1, 7):
-        c = f"c_s[{k}]"
-        assert np.abs(threaded[c] - reference[c]).max() <= 1e-8 * stress_scale, c
+    assert_agrees(threaded, reference, ranks)
 
 
 def test_crack_band_state_agrees_on_one_two_and_three_ranks(lmp_run):
@@ -104,15 +112,9 @@ def test_crack_band_state_agrees_on_one_two_and_three_ranks(lmp_run):
     cracked = reference["c_s[11]"] >= 0.99
     print(f"{damaged.sum()} damaged particles, {cracked.sum()} cracked, of {len(damaged)}")
     assert damaged.sum() > 10 and cracked.sum() > 0
-    stress_scale = max(np.abs(reference[c]).max() for c in ("c_s[1]", "c_s[3]", "c_s[4]"))
     for nprocs, newton, grid in ((2, "on", "2 1 1"), (3, "on", "1 1 3"), (2, "off", "* * *")):
         other = final_state(lmp_run, nprocs, newton, "yes", grid, damage=CRACK_BAND)
-        assert np.abs(other["c_s[11]"] - reference["c_s[11]"]).max() <= 1e-8, (nprocs, grid)
-        for c in ("xu", "yu", "zu"):
-            assert np.abs(other[c] - reference[c]).max() <= 1e-8 * np.abs(reference[c]).max()
-        for k in range(1, 7):
-            c = f"c_s[{k}]"
-            assert np.abs(other[c] - reference[c]).max() <= 1e-8 * stress_scale, (nprocs, grid, c)
+        assert_agrees(other, reference, (nprocs, newton, grid), damage=True)
 
 
 def test_openmp_crack_band_agrees(lmp_run):
@@ -124,13 +126,7 @@ def test_openmp_crack_band_agrees(lmp_run):
                            extra_args=("-sf", "omp", "-pk", "omp", "2"))
     log = (lmp_run.workdir / "log.lammps").read_text()
     assert "pair sph/solid/omp" in log and "set 2 OpenMP thread(s) per MPI task" in log
-    stress_scale = max(np.abs(reference[c]).max() for c in ("c_s[1]", "c_s[3]", "c_s[4]"))
-    assert np.abs(threaded["c_s[11]"] - reference["c_s[11]"]).max() <= 1e-8
-    for c in ("xu", "yu", "zu"):
-        assert np.abs(threaded[c] - reference[c]).max() <= 1e-8 * np.abs(reference[c]).max()
-    for k in range(1, 7):
-        c = f"c_s[{k}]"
-        assert np.abs(threaded[c] - reference[c]).max() <= 1e-8 * stress_scale, c
+    assert_agrees(threaded, reference, "2 threads", damage=True)
 
 
 # the same crack band with the nonlocal onset: its average reaches across ranks through the
@@ -149,6 +145,4 @@ def test_nonlocal_onset_agrees_on_one_two_and_three_ranks(lmp_run):
     assert np.abs(reference["c_s[11]"] - local["c_s[11]"]).max() > 0.01    # the gate acted
     for nprocs, newton, grid in ((2, "on", "2 1 1"), (3, "on", "1 1 3"), (2, "off", "* * *")):
         other = final_state(lmp_run, nprocs, newton, "yes", grid, damage=NONLOCAL_CRACK_BAND)
-        assert np.abs(other["c_s[11]"] - reference["c_s[11]"]).max() <= 1e-8, (nprocs, grid)
-        for c in ("xu", "yu", "zu"):
-            assert np.abs(other[c] - reference[c]).max() <= 1e-8 * np.abs(reference[c]).max()
+        assert_agrees(other, reference, (nprocs, newton, grid), damage=True, stresses=False)

@@ -85,6 +85,7 @@ void PairSPHSolidOMP::grow_thread_arrays(int nthreads)
 void PairSPHSolidOMP::split_list_by_pairs(int nthreads)
 {
   const int inum = list->inum;
+  // any split that covers [0, inum) is correct; one kept past a rebuild only costs balance
   if (split_build_step == neighbor->lastcall && (int) pair_split.size() == nthreads + 1 &&
       pair_split[nthreads] == inum)
     return;
