@@ -16,8 +16,10 @@
 #include "error.h"
 #include "force.h"
 #include "group.h"
+#include "memory.h"
 #include "modify.h"
-#include "pair.h"
+#include "pair_sph_solid.h"
+#include "sph_wall.h"
 #include "update.h"
 
 #include <cmath>
@@ -31,16 +33,23 @@ namespace {
 // leaves the virtual layers of a first row at dx/2 (beta 2, 4, 6) under-enforced; 6 lets
 // three layers extrapolate linearly (doc/fix_sph_wall.rst)
 constexpr double DEFAULT_BETA_MAX = 6.0;
+// a particle is on the interface within this many spacings of the plane: the first row sits
+// at dp/2, and one lifted by a quarter of a spacing has let go (as compute sph/cracks counts)
+constexpr double CONTACT_DEPTH = 0.75;
+// the interface's default stiffness per unit area is 2 G / dp, the shear stiffness of the
+// half spacing of soil between the first row and the plane
+constexpr double DEFAULT_STIFFNESS_FACTOR = 2.0;
 }
 
 /* ----------------------------------------------------------------------
    fix ID group sph/wall face coord [velocity vx vy vz] [beta_max value]
-                         [shear_strength tau]
+                         [shear_strength tau] [shear_stiffness k]
 ------------------------------------------------------------------------- */
 
 FixSPHWall::FixSPHWall(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), axis(2), side(1), plane(0.0), wall_velocity{0.0, 0.0, 0.0},
-    max_beta(DEFAULT_BETA_MAX), interface_shear(0.0), dtv(0.0)
+    max_beta(DEFAULT_BETA_MAX), interface_shear(0.0), stiffness_given(0.0), spacing(0.0),
+    material_groupbits(0), anchor(nullptr), anchor_rows(0), held_local{0.0, 0.0, 0.0}, dtv(0.0)
 {
   if (narg < 5) utils::missing_cmd_args(FLERR, "fix sph/wall", error);
   restart_global = 1;    // a moving wall's plane is state
@@ -76,9 +85,42 @@ FixSPHWall::FixSPHWall(LAMMPS *lmp, int narg, char **arg) :
       if (!(interface_shear > 0.0) || !std::isfinite(interface_shear))
         error->all(FLERR, "Fix sph/wall: shear_strength {} must be > 0", arg[iarg + 1]);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "shear_stiffness") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/wall shear_stiffness", error);
+      stiffness_given = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(stiffness_given > 0.0) || !std::isfinite(stiffness_given))
+        error->all(FLERR, "Fix sph/wall: shear_stiffness {} must be > 0", arg[iarg + 1]);
+      iarg += 2;
     } else {
       error->all(FLERR, "Fix sph/wall: unknown keyword {}", arg[iarg]);
     }
+  }
+  if (stiffness_given > 0.0 && !slips())
+    error->all(FLERR, "Fix sph/wall: shear_stiffness needs shear_strength: a bonded base has "
+               "no interface of its own");
+
+  if (slips()) {
+    // the anchors are per-atom state: they move with the atoms and go into restart files
+    restart_peratom = 1;
+    create_attribute = 1;
+    vector_flag = 1;
+    size_vector = 3;
+    global_freq = 1;
+    extvector = 0;
+    FixSPHWall::grow_arrays(atom->nmax);
+    atom->add_callback(Atom::GROW);
+    atom->add_callback(Atom::RESTART);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixSPHWall::~FixSPHWall()
+{
+  if (anchor) {
+    atom->delete_callback(id, Atom::GROW);
+    atom->delete_callback(id, Atom::RESTART);
+    memory->destroy(anchor);
   }
 }
 
@@ -86,7 +128,7 @@ FixSPHWall::FixSPHWall(LAMMPS *lmp, int narg, char **arg) :
 
 int FixSPHWall::setmask()
 {
-  return INITIAL_INTEGRATE;
+  return INITIAL_INTEGRATE | (slips() ? POST_FORCE : 0);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -99,7 +141,7 @@ void FixSPHWall::init()
   if (!force->pair_match("^sph/solid", 0))
     error->all(FLERR, "Fix sph/wall requires pair_style sph/solid");
 
-  int material_groupbits = 0;
+  material_groupbits = 0;
   for (auto &fix : modify->get_fix_by_style("^sph/solid")) {
     material_groupbits |= fix->groupbit;
     if (group->count(igroup) > 0) {
@@ -143,13 +185,23 @@ void FixSPHWall::init()
   if (group->count(igroup) > 0 && all_deepest < 0.75 * support && comm->me == 0)
     error->warning(FLERR, "Fix sph/wall {}: virtual layers reach {:.4g} below the plane, less "
                    "than 3/4 of the kernel support {:.4g}", id, all_deepest, support);
+
+  if (slips()) {
+    const auto *pair = dynamic_cast<PairSPHSolid *>(force->pair_match("^sph/solid", 0));
+    spacing = pair->particle_spacing();
+    stiffness.assign(atom->ntypes + 1, stiffness_given);
+    if (!(stiffness_given > 0.0))
+      for (int t = 1; t <= atom->ntypes; t++)
+        stiffness[t] = DEFAULT_STIFFNESS_FACTOR * pair->material(t).shear_modulus() / spacing;
+  }
 }
 
 /* ---------------------------------------------------------------------- */
 
-void FixSPHWall::setup(int /*vflag*/)
+void FixSPHWall::setup(int vflag)
 {
   hold_virtual_particles();
+  if (slips()) post_force(vflag);
 }
 
 /* ----------------------------------------------------------------------
@@ -165,6 +217,59 @@ void FixSPHWall::initial_integrate(int /*vflag*/)
       for (int k = 0; k < 3; k++) x[i][k] += dtv * wall_velocity[k];
   plane += dtv * wall_velocity[axis];
   hold_virtual_particles();
+  // the interface moves with the wall
+  if (slips())
+    for (int i = 0; i < atom->nlocal; i++)
+      if (!std::isnan(anchor[i][0]))
+        for (int k = 0; k < 3; k++) anchor[i][k] += dtv * wall_velocity[k];
+}
+
+/* ----------------------------------------------------------------------
+   the interface's traction on the particles on it (sph_wall.h): each is held
+   to its anchor, set where it first touched the plane, up to tau
+------------------------------------------------------------------------- */
+
+void FixSPHWall::post_force(int /*vflag*/)
+{
+  double **x = atom->x;
+  double **f = atom->f;
+  const double *rmass = atom->rmass;
+  const double *rho = atom->rho;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+  const imageint *image = atom->image;
+  const double contact = CONTACT_DEPTH * spacing;
+  double held = 0.0, slipping = 0.0, traction_sum = 0.0;
+
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & material_groupbits)) continue;
+    double *held_at = anchor[i];
+    if (!(distance_inside(x[i]) < contact)) {
+      held_at[0] = held_at[1] = held_at[2] = NAN;    // lifted off: it lets go
+      continue;
+    }
+    double unwrapped[3];
+    domain->unmap(x[i], image[i], unwrapped);
+    if (std::isnan(held_at[0]))
+      for (int k = 0; k < 3; k++) held_at[k] = unwrapped[k];    // first touch: no traction
+    double offset[3] = {0.0, 0.0, 0.0}, traction[3];
+    for (int k = 0; k < domain->dimension; k++)
+      if (k != axis) offset[k] = unwrapped[k] - held_at[k];
+    if (SPHSoil::interface_traction(offset, stiffness[type[i]], interface_shear, traction)) {
+      slipping += 1.0;
+      for (int k = 0; k < domain->dimension; k++)
+        if (k != axis) held_at[k] = unwrapped[k] - offset[k];
+    }
+    // the particle's share of the plane: its volume over the spacing
+    const double area = rmass[i] / rho[i] / spacing;
+    for (int k = 0; k < 3; k++) f[i][k] += area * traction[k];
+    held += 1.0;
+    traction_sum += sqrt(traction[0] * traction[0] + traction[1] * traction[1] +
+                         traction[2] * traction[2]);
+  }
+  held_local[0] = held;
+  held_local[1] = slipping;
+  held_local[2] = traction_sum;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -187,6 +292,21 @@ void FixSPHWall::hold_virtual_particles()
 
 /* ---------------------------------------------------------------------- */
 
+/* ----------------------------------------------------------------------
+   1: particles the interface holds, 2: how many of them slip, 3: their mean
+   traction (pressure units)
+------------------------------------------------------------------------- */
+
+double FixSPHWall::compute_vector(int n)
+{
+  double all[3];
+  MPI_Allreduce(held_local, all, 3, MPI_DOUBLE, MPI_SUM, world);
+  if (n == 2) return all[0] > 0.0 ? all[2] / all[0] : 0.0;
+  return all[n];
+}
+
+/* ---------------------------------------------------------------------- */
+
 void FixSPHWall::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
@@ -200,4 +320,92 @@ void FixSPHWall::write_restart(FILE *fp)
 void FixSPHWall::restart(char *buf)
 {
   plane = *reinterpret_cast<const double *>(buf);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHWall::release_anchors(int from, int to)
+{
+  for (int i = from; i < to; i++) anchor[i][0] = anchor[i][1] = anchor[i][2] = NAN;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHWall::grow_arrays(int nmax)
+{
+  memory->grow(anchor, nmax, 3, "sph/wall:anchor");
+  if (nmax > anchor_rows) release_anchors(anchor_rows, nmax);
+  anchor_rows = nmax;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHWall::set_arrays(int i)
+{
+  release_anchors(i, i + 1);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHWall::copy_arrays(int i, int j, int /*delflag*/)
+{
+  for (int k = 0; k < 3; k++) anchor[j][k] = anchor[i][k];
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSPHWall::pack_exchange(int i, double *buf)
+{
+  for (int k = 0; k < 3; k++) buf[k] = anchor[i][k];
+  return 3;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSPHWall::unpack_exchange(int nlocal, double *buf)
+{
+  for (int k = 0; k < 3; k++) anchor[nlocal][k] = buf[k];
+  return 3;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSPHWall::pack_restart(int i, double *buf)
+{
+  // buf[0] is the count, the way every fix's per-atom restart data is laid out
+  buf[0] = 4;
+  for (int k = 0; k < 3; k++) buf[1 + k] = anchor[i][k];
+  return 4;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHWall::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  for (int k = 0; k < 3; k++) anchor[nlocal][k] = extra[nlocal][m++];
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSPHWall::maxsize_restart()
+{
+  return 4;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSPHWall::size_restart(int /*nlocal*/)
+{
+  return 4;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixSPHWall::memory_usage()
+{
+  return anchor ? 3.0 * atom->nmax * sizeof(double) : 0.0;
 }

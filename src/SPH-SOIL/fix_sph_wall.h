@@ -14,19 +14,34 @@ FixStyle(sph/wall,FixSPHWall);
 
 #include "fix.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class FixSPHWall : public Fix {
  public:
   FixSPHWall(class LAMMPS *, int, char **);
+  ~FixSPHWall() override;
 
   int setmask() override;
   void init() override;
   void setup(int) override;
   void initial_integrate(int) override;
+  void post_force(int) override;
   void reset_dt() override;
+  double compute_vector(int) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int maxsize_restart() override;
+  int size_restart(int) override;
+  double memory_usage() override;
 
   // distance of a real particle from the plane, positive on the material side
   double distance_inside(const double *x) const { return side * (x[axis] - plane); }
@@ -36,6 +51,8 @@ class FixSPHWall : public Fix {
   double beta_max() const { return max_beta; }
   int normal_axis() const { return axis; }
   double shear_strength() const { return interface_shear; }    // 0: bonded, never slips
+  // the interface holds the particles on it by its own traction, which can slip
+  bool slips() const { return interface_shear > 0.0; }
 
  private:
   int axis;       // 0, 1, 2 for x, y, z
@@ -44,9 +61,19 @@ class FixSPHWall : public Fix {
   double wall_velocity[3];
   double max_beta;
   double interface_shear;
+  double stiffness_given;          // k of the shear_stiffness keyword, 0: 2 G / dp
+  std::vector<double> stiffness;   // per type, k of the interface (pressure / length)
+  double spacing;                  // dp of pair sph/solid
+  int material_groupbits;          // the particles the interface can hold
+  double shift[3];                 // how far the wall has moved: the anchors' frame
+  double **anchor;                 // per atom, where the interface holds it (NaN: nowhere)
+  int anchor_rows;
+  // this rank's particles held and slipping, and the sum of their tractions' magnitudes
+  double held_local[3];
   double dtv;
 
   void hold_virtual_particles();
+  void release_anchors(int, int);
 };
 
 }    // namespace LAMMPS_NS

@@ -531,21 +531,11 @@ void PairSPHSolid::wall_relative_velocity(int a, int b, double vrel[3]) const
       no_slip_beta(wall->distance_inside(x[a]), wall->distance_outside(x[b]), wall->beta_max());
   const double *vw = wall->velocity();
   for (int k = 0; k < 3; k++) vrel[k] = scale * (v[a][k] - vw[k]);
-  // a particle that slips on the interface shears freely along it: the virtual particle
-  // moves with it there, and only the normal part of the no-slip condition stays
-  if (wall_shear_share(a, wall) < 1.0)
+  // an interface with a shear strength holds the particles by its own traction (fix
+  // sph/wall): the virtual particles keep only the normal part of the no-slip condition
+  if (wall->slips())
     for (int k = 0; k < 3; k++)
       if (k != wall->normal_axis()) vrel[k] = 0.0;
-}
-
-/* ----------------------------------------------------------------------
-   share of real atom a's shear stress that the wall's interface takes
-------------------------------------------------------------------------- */
-
-double PairSPHSolid::wall_shear_share(int a, const FixSPHWall *wall) const
-{
-  if (!(wall->shear_strength() > 0.0)) return 1.0;
-  return interface_shear_share(atom->smd_stress[a], wall->normal_axis(), wall->shear_strength());
 }
 
 /* ----------------------------------------------------------------------
@@ -955,9 +945,17 @@ void PairSPHSolid::wall_gradient_pair(int i, int j, double gw, double delx, doub
     for (int c = 0; c < 3; c++) La[3 * r + c] -= volume_b * vrel[r] * ga[c];
   drho[a] += atom->rmass[b] * (vrel[0] * ga[0] + vrel[1] * ga[1] + vrel[2] * ga[2]);
   if (correction_flag) {
+    // a virtual particle's velocity is relative to a alone and carries none of the stretching
+    // along the plane: next to an interface that slips, where that stretching is free, it
+    // stays out of the moment matrix's tangential block, which would otherwise scale the
+    // first row's stretching down to 77 % and leave it in tension while the layer slides
+    const FixSPHWall *wall = walls[find_wall(mask[b])];
+    const int n = wall->slips() ? wall->normal_axis() : -1;
+    constexpr int vrow[6] = {0, 1, 2, 0, 0, 1}, vcol[6] = {0, 1, 2, 1, 2, 2};
     const double dd[6] = {del[0] * del[0], del[1] * del[1], del[2] * del[2],
                           del[0] * del[1], del[0] * del[2], del[1] * del[2]};
-    for (int k = 0; k < 6; k++) rows[a][MOMENT + k] -= volume_b * gw * dd[k];
+    for (int k = 0; k < 6; k++)
+      if (n < 0 || vrow[k] == n || vcol[k] == n) rows[a][MOMENT + k] -= volume_b * gw * dd[k];
   }
 }
 
@@ -1303,19 +1301,15 @@ void PairSPHSolid::wall_force_pair(int i, int j, double rsq, double delx, double
   if (artificial_stress_flag)
     fn = artificial_stress_factor(w * inv_kernel_at_spacing, stress_exponent) - stress_offset;
   // the virtual particle mirrors a: its stress, and the damage that stress carries; an
-  // interface that slips passes on its shear strength only
+  // interface with a shear strength takes none of its shear (fix sph/wall gives its traction)
   const FixSPHWall *wall = walls[find_wall(mask[b])];
-  const double share = wall_shear_share(a, wall);
   const double *terms = scratch[a];
   double mirrored[NTERMS];
-  if (share < 1.0) {
+  if (wall->slips()) {
     for (int k = 0; k < NTERMS; k++) mirrored[k] = terms[k];
     const int n = wall->normal_axis();
     for (int k = 0; k < 3; k++)
-      if (k != n) {
-        mirrored[PTERM + 3 * n + k] *= share;
-        mirrored[PTERM + 3 * k + n] *= share;
-      }
+      if (k != n) mirrored[PTERM + 3 * n + k] = mirrored[PTERM + 3 * k + n] = 0.0;
     terms = mirrored;
   }
   double t[3][3];

@@ -138,7 +138,6 @@ class PairSPHSolid : public Pair {
   void check_atoms();
   int find_wall(int mask) const;
   void wall_relative_velocity(int, int, double *) const;
-  double wall_shear_share(int, const FixSPHWall *) const;
   void wall_gradient_pair(int, int, double, double, double, double, double **, double *);
   void wall_force_pair(int, int, double, double, double, double, double **, void *);
   void scan_cracks();

@@ -6,12 +6,11 @@
 // No-slip virtual boundary particles (Bui et al. 2008, after Morris et al. 1997): in the
 // interaction of real particle A with virtual particle B the relative velocity is
 // beta (v_A - v_wall), extrapolating the velocity field linearly to zero at the wall plane;
-// an interface with a shear strength lets a particle slip once its shear traction reaches it.
+// an interface with a shear strength holds the particles on it by an elastic-plastic
+// traction instead, which lets them slip once it reaches the strength.
 
 #ifndef LMP_SPH_SOIL_WALL_H
 #define LMP_SPH_SOIL_WALL_H
-
-#include "sph_tensor.h"
 
 #include <cmath>
 
@@ -27,15 +26,27 @@ namespace SPHSoil {
     return 1.0 + distance_virtual / distance_real;
   }
 
-  // An interface that slips: the shear traction a real particle puts on the wall plane
-  // (normal along axis) is capped at the interface's shear strength.  Returns the share of
-  // its shear stress the wall takes, 1 while it holds, below 1 once it slips.
-  inline double interface_shear_share(const double sigma[6], int axis, double strength)
+  // An interface that slips (a rigid-plastic Kelly-Tyson interface made elastic-plastic so
+  // that it can be integrated explicitly): a particle in contact with the plane is held to
+  // an anchor on it by a spring of stiffness k per unit area, t = -k (x - anchor) in the
+  // plane, up to the shear strength tau; past it the anchor is dragged along, so that the
+  // particle slips with |t| = tau.  offset: x - anchor, zero along the normal; on return the
+  // offset the anchor keeps.  Returns true while the particle slips.
+  inline bool interface_traction(double offset[3], double stiffness, double strength,
+                                 double traction[3])
   {
-    constexpr int shear[3][2] = {{XY, XZ}, {XY, YZ}, {XZ, YZ}};    // the plane x, y or z
-    const double a = sigma[shear[axis][0]], b = sigma[shear[axis][1]];
-    const double traction = std::sqrt(a * a + b * b);
-    return traction > strength ? strength / traction : 1.0;
+    double magnitude_sq = 0.0;
+    for (int k = 0; k < 3; k++) {
+      traction[k] = -stiffness * offset[k];
+      magnitude_sq += traction[k] * traction[k];
+    }
+    if (!(magnitude_sq > strength * strength)) return false;
+    const double keep = strength / std::sqrt(magnitude_sq);
+    for (int k = 0; k < 3; k++) {
+      traction[k] *= keep;
+      offset[k] *= keep;
+    }
+    return true;
   }
 
 }    // namespace SPHSoil

@@ -158,6 +158,8 @@ CASES = {
                                                 "fix w low sph/wall zlo -0.0005"),
                                            r"virtual particle \d+ lies on the material side of the wall plane z = -0.0005"),
     "wall missing coordinate": (dict(extra="fix w all sph/wall zlo"), r"Illegal fix sph/wall command: missing argument"),
+    "wall stiffness without strength": (dict(extra="fix w all sph/wall zlo 0.0 shear_stiffness 1e9"),
+                                        r"Fix sph/wall: shear_stiffness needs shear_strength"),
     # fix sph/moisture
     "moisture without field": (dict(extra="fix dry all sph/moisture diffusivity * 1e-8 dt 1"),
                                r"Fix sph/moisture: the water content is required \('field d_name'\)"),

@@ -272,7 +272,9 @@ STYLES = {
                 ("beta_max", Keyword("beta_max")),
                 ("1.5", Real("beta_max", lo=1.0, lo_open=False)),
                 ("shear_strength", Keyword("shear_strength")),
-                ("2000", Real("shear_strength", lo=0.0))]),
+                ("2000", Real("shear_strength", lo=0.0)),
+                ("shear_stiffness", Keyword("shear_stiffness")),
+                ("1e9", Real("shear_stiffness", lo=0.0))]),
     "fix sph/moisture": dict(
         style="sph/moisture", before=MOISTURE_SETUP, after=RUN,
         tokens=MOISTURE_TOKENS + [

@@ -20,17 +20,18 @@ STATE = ("dump final soil custom 1 final.dump id x y vx vy c_props[*] c_more[*]\
 MORE = "compute more soil property/atom rho sxy syz sxz\n"
 
 
-def continued_in_one_process(lmp_run):
+def continued_in_one_process(lmp_run, tau):
     """The reference: two run commands in one process, the second with the same setup a
     restart gets (re-neighbouring, re-sorting, forces recomputed)."""
     text = MOULD_2D + f"run             {HALF}\n" + MORE + STATE + f"run             {HALF}\n"
-    lmp_run.script(text, name="in.reference", variables=SETTINGS, log="log.reference")
+    lmp_run.script(text, name="in.reference", variables={**SETTINGS, "tau": tau},
+                   log="log.reference")
     return last_state(lmp_run.workdir / "final.dump"), shrinkage(lmp_run.workdir / "log.reference")
 
 
-def restarted(lmp_run):
+def restarted(lmp_run, tau):
     first = MOULD_2D + f"run             {HALF}\nwrite_restart   half.restart\n"
-    lmp_run.script(first, name="in.first", variables=SETTINGS, log="log.first")
+    lmp_run.script(first, name="in.first", variables={**SETTINGS, "tau": tau}, log="log.first")
     # the second half: geometry, atoms, pair style and the fixes' state come from the file;
     # the fixes are given again under their IDs, which hands them their saved state
     dx = 0.5e-3
@@ -39,7 +40,8 @@ def restarted(lmp_run):
              "group soil type 1", "group base type 2", "neigh_modify exclude group base base",
              # neighbour settings are not in restart files: the same as the first half
              "neighbor 1.5e-4 bin", "neigh_modify every 1 delay 0 check yes",
-             "fix integrate soil sph/solid", "fix base base sph/wall ylo 0.0",
+             "fix integrate soil sph/solid",
+             "fix base base sph/wall ylo 0.0" + (f" shear_strength {tau}" if tau else ""),
              "fix dry soil sph/shrink ramp time ${ramp} strain ${strain} rule ${rule} "
              "control kinetic 0.01",
              "fix damage soil sph/damage energy * 0.02",
@@ -63,9 +65,11 @@ def shrinkage(log):
     return thermo_runs(log)[-1]["f_dry"][-1]
 
 
-def test_restart_continues_bitwise(lmp_run):
-    reference, reference_shrinkage = continued_in_one_process(lmp_run)
-    continued, continued_shrinkage = restarted(lmp_run)
+# tau: the base bonded, or an interface that slips, whose anchors the restart file holds
+@pytest.mark.parametrize("tau", [0, 500])
+def test_restart_continues_bitwise(lmp_run, tau):
+    reference, reference_shrinkage = continued_in_one_process(lmp_run, tau)
+    continued, continued_shrinkage = restarted(lmp_run, tau)
     assert reference["c_props[1]"].sum() > 0, "the run should have damaged particles"
     assert continued_shrinkage == reference_shrinkage
     for column in reference:

@@ -1,0 +1,106 @@
+"""The soil-base interface of fix sph/wall with a shear strength: a block pushed along the
+base by a body force is held below the force the interface can carry, tau times the contact
+area, and slides above it, in 2D and 3D, along the force and with the acceleration Newton's
+law leaves, (F - tau A) / M."""
+
+import numpy as np
+import pytest
+
+from sphsoil.lammps_output import thermo_runs
+
+RHO, TAU = 1330.0, 100.0
+LENGTH, WIDTH, HEIGHT, DX = 0.02, 0.004, 0.004, 1e-3
+# the acceleration the interface can just hold: tau A = M a, with M = rho A h
+HOLD = TAU / (RHO * HEIGHT)
+
+
+def block(dimension, push, direction):
+    """A block of soil on the base, pushed by a body force push along direction."""
+    margin, below = 12 * DX, 3 * DX
+    if dimension == 2:
+        lattice, normal = "sq", "y"
+        box = f"{-margin} {LENGTH + margin} {-below} {HEIGHT} {-0.5 * DX} {0.5 * DX}"
+        soil = f"0 {LENGTH} 0 {HEIGHT} INF INF"
+        base = f"{-margin} {LENGTH + margin} {-below} 0.0 INF INF"
+        boundary, volume = "s s p", DX ** 2
+    else:
+        lattice, normal = "sc", "z"
+        box = f"{-margin} {LENGTH + margin} {-margin} {WIDTH + margin} {-below} {HEIGHT}"
+        soil = f"0 {LENGTH} 0 {WIDTH} 0 {HEIGHT}"
+        base = f"{-margin} {LENGTH + margin} {-margin} {WIDTH + margin} {-below} 0.0"
+        boundary, volume = "s s s", DX ** 3
+    return f"""
+units           si
+dimension       {dimension}
+atom_style      sph/solid
+atom_modify     map array
+comm_modify     vel yes
+boundary        {boundary}
+lattice         {lattice} {DX} origin 0.5 0.5 {0.0 if dimension == 2 else 0.5}
+region          box block {box} units box
+create_box      2 box
+region          soil block {soil} units box
+region          base block {base} units box
+create_atoms    1 region soil
+create_atoms    2 region base
+group           soil type 1
+group           base type 2
+set             group all mass {RHO * volume}
+set             group all sph/rho {RHO}
+pair_style      sph/solid {DX}
+neighbor        {0.3 * DX} bin
+neigh_modify    every 1 delay 0 check yes
+pair_coeff      * * 4.0e6 0.2 {RHO}
+neigh_modify    exclude group base base
+fix             integrate soil sph/solid
+fix             base base sph/wall {normal}lo 0.0 shear_strength {TAU}
+fix             push soil gravity {push} vector {direction[0]} {direction[1]} 0
+timestep        $(0.9*f_integrate)
+variable        vx equal vcm(soil,x)
+variable        vy equal vcm(soil,y)
+variable        xcm equal xcm(soil,x)
+thermo_style    custom step time v_xcm v_vx v_vy f_base[1] f_base[2] f_base[3]
+thermo_modify   format float %.10g
+thermo          200
+run             1600
+"""
+
+
+def push_block(lmp_run, push, dimension=2, direction=(1, 0), nprocs=1):
+    lmp_run.script(block(dimension, push * HOLD, direction), name="in.block", nprocs=nprocs)
+    return thermo_runs(lmp_run.workdir / "log.lammps")[-1]
+
+
+@pytest.mark.parametrize("dimension, direction, nprocs", [(2, (1, 0), 1), (2, (1, 0), 2),
+                                                          (3, (3, 4), 1)])
+def test_block_slides_at_the_acceleration_the_strength_leaves(lmp_run, dimension, direction,
+                                                              nprocs):
+    thermo = push_block(lmp_run, 2.0, dimension, direction, nprocs)
+    time = thermo["Time"]
+    speed = np.hypot(thermo["v_vx"], thermo["v_vy"])
+    # past the first steps, while every particle of the first row slips
+    late = time > 0.002
+    acceleration = np.polyfit(time[late], speed[late], 1)[0]
+    heading = np.arctan2(thermo["v_vy"][-1], thermo["v_vx"][-1])
+    contact = round(LENGTH / DX) * (1 if dimension == 2 else round(WIDTH / DX))
+    print(f"{dimension}D, {nprocs} ranks: acceleration {acceleration:.4f} m/s^2, analytic "
+          f"{HOLD:.4f}; held {thermo['f_base[1]'][-1]:.0f} of {contact}, slipping "
+          f"{thermo['f_base[2]'][-1]:.0f}, mean traction {thermo['f_base[3]'][-1]:.3f} Pa")
+    assert acceleration == pytest.approx((2.0 - 1.0) * HOLD, rel=0.02)
+    # it slides along the push
+    assert heading == pytest.approx(np.arctan2(direction[1], direction[0]), abs=1e-3)
+    assert thermo["f_base[1]"][-1] == contact
+    assert thermo["f_base[2]"][-1] == contact
+    assert thermo["f_base[3]"][-1] == pytest.approx(TAU, rel=1e-6)
+
+
+def test_block_is_held_below_the_strength(lmp_run):
+    thermo = push_block(lmp_run, 0.5)
+    moved = thermo["v_xcm"][-1] - thermo["v_xcm"][0]
+    print(f"moved {moved:.3e} m, slipping {thermo['f_base[2]'][-1]:.0f}, mean traction "
+          f"{thermo['f_base[3]'][-1]:.3f} Pa")
+    assert thermo["f_base[2]"].max() == 0
+    # the springs of the interface stretch by a micrometre at most (k = 2 G / dx)
+    assert abs(moved) < 1e-3 * DX
+    # the block comes to rest with the interface carrying the whole push
+    assert thermo["f_base[3]"][-1] == pytest.approx(0.5 * TAU, rel=0.02)
