@@ -243,11 +243,11 @@ void FixSPHWall::post_force(int /*vflag*/)
 
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & material_groupbits)) continue;
-    double *held_at = anchor[i];
     if (!(distance_inside(x[i]) < contact)) {
-      held_at[0] = held_at[1] = held_at[2] = NAN;    // lifted off: it lets go
+      release_anchors(i, i + 1);    // lifted off: it lets go
       continue;
     }
+    double *held_at = anchor[i];
     double unwrapped[3];
     domain->unmap(x[i], image[i], unwrapped);
     if (std::isnan(held_at[0]))

@@ -50,8 +50,8 @@ class FixSPHWall : public Fix {
   const double *velocity() const { return wall_velocity; }
   double beta_max() const { return max_beta; }
   int normal_axis() const { return axis; }
-  double shear_strength() const { return interface_shear; }    // 0: bonded, never slips
-  // the interface holds the particles on it by its own traction, which can slip
+  // the interface holds the particles on it by its own traction, which slips at its shear
+  // strength; false: the base is bonded
   bool slips() const { return interface_shear > 0.0; }
 
  private:
@@ -65,9 +65,8 @@ class FixSPHWall : public Fix {
   std::vector<double> stiffness;   // per type, k of the interface (pressure / length)
   double spacing;                  // dp of pair sph/solid
   int material_groupbits;          // the particles the interface can hold
-  double shift[3];                 // how far the wall has moved: the anchors' frame
   double **anchor;                 // per atom, where the interface holds it (NaN: nowhere)
-  int anchor_rows;
+  int anchor_rows;                 // rows of anchor allocated
   // this rank's particles held and slipping, and the sum of their tractions' magnitudes
   double held_local[3];
   double dtv;

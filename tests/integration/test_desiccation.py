@@ -129,11 +129,11 @@ def test_base_holds_the_layer_without_slip(lmp_run):
 
 # --- the quasi-static drying of the crack band (the examples' defaults) ---------------------
 
-def quasi_static_mould(lmp_run, ramp):
-    folder = lmp_run.workdir / f"ramp{ramp}"
+def quasi_static_mould(lmp_run, ramp, tau=0):
+    folder = lmp_run.workdir / f"ramp{ramp}_tau{tau}"
     folder.mkdir()
-    lmp_run(MOULD_2D, variables={"h": 0.008, "dx": 1e-3, "ramp": ramp, "images": "no",
-                                 "out": folder}, log=f"{folder}/log.lammps")
+    lmp_run(MOULD_2D, variables={"h": 0.008, "dx": 1e-3, "ramp": ramp, "tau": tau,
+                                 "images": "no", "out": folder}, log=f"{folder}/log.lammps")
     # time shrinkage cracks spacing cracked uplift through mean_gap spread debonded KE/SE
     return np.loadtxt(folder / "cracks.dat")
 
@@ -153,3 +153,22 @@ def test_quasi_static_drying_does_not_follow_the_loading_rate(lmp_run):
         assert len(set(d[:, 2].astype(int))) >= 3
     counts = [d[-1, 2] for d in series.values()]
     assert counts[0] >= 2 and abs(counts[0] - counts[1]) <= 1
+
+
+def test_base_holds_on_an_interface_that_slips(lmp_run):
+    """On an interface of shear strength 500 Pa the layer's stress builds up from its ends and
+    crack faces by tau / h per unit length, and it cracks without its first row letting go:
+    under 20 % of the base debonded at the end (a bonded base lets go along 86 % of it), and
+    the same count under two ramps a factor 4 apart."""
+    series = {ramp: quasi_static_mould(lmp_run, ramp, tau=500) for ramp in (0.05, 0.2)}
+    for ramp, d in series.items():
+        first = np.argmax(d[:, 4] > 0)
+        print(f"ramp {ramp} s: {d[-1, 2]:.0f} cracks, mean gap {1e3 * d[-1, 7]:.2f} mm, "
+              f"debonded {1e3 * d[-1, 9]:.1f} mm, largest kinetic/strain energy after the "
+              f"first crack {d[first:, 10].max():.2e}")
+        assert d[-1, 1] == pytest.approx(0.05)
+        assert d[-1, 2] >= 1
+        assert d[-1, 9] < 0.2 * 0.1
+        assert d[first:, 10].max() < 0.01
+    counts = [d[-1, 2] for d in series.values()]
+    assert abs(counts[0] - counts[1]) <= 1
