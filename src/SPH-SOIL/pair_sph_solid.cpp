@@ -1306,10 +1306,15 @@ void PairSPHSolid::wall_force_pair(int i, int j, double rsq, double delx, double
   const double *terms = scratch[a];
   double mirrored[NTERMS];
   if (wall->slips()) {
+    // the shear of the stress term and of Gray's artificial stress alike
+    constexpr int voigt[3][3] = {{XX, XY, XZ}, {XY, YY, YZ}, {XZ, YZ, ZZ}};
     for (int k = 0; k < NTERMS; k++) mirrored[k] = terms[k];
     const int n = wall->normal_axis();
     for (int k = 0; k < 3; k++)
-      if (k != n) mirrored[PTERM + 3 * n + k] = mirrored[PTERM + 3 * k + n] = 0.0;
+      if (k != n) {
+        mirrored[PTERM + 3 * n + k] = mirrored[PTERM + 3 * k + n] = 0.0;
+        mirrored[RTERM + voigt[n][k]] = 0.0;
+      }
     terms = mirrored;
   }
   double t[3][3];
