@@ -1,7 +1,8 @@
 """The soil-base interface of fix sph/wall with a shear strength: a block pushed along the
 base by a body force is held below the force the interface can carry, tau times the contact
 area, and slides above it, in 2D and 3D, along the force and with the acceleration Newton's
-law leaves, (F - tau A) / M."""
+law leaves, (F - tau A) / M; and a shrinking layer on it carries the stress that builds up
+from its ends at tau / h."""
 
 import numpy as np
 import pytest
@@ -104,3 +105,28 @@ def test_block_is_held_below_the_strength(lmp_run):
     assert abs(moved) < 1e-3 * DX
     # the block comes to rest with the interface carrying the whole push
     assert thermo["f_base[3]"][-1] == pytest.approx(0.5 * TAU, rel=0.02)
+
+
+def test_mould_stress_builds_up_at_tau_over_h(lmp_run):
+    """The elastic 2D mould (h = 8 mm) on an interface of 500 Pa, shrunk by 0.15 %: restrained,
+    the layer would carry 4.5 kPa; the interface holds only tau per unit length, so the whole
+    layer slips and the mean stress across its thickness rises from each end at tau / h to
+    tau L / (2 h) = 3.1 kPa in the middle (Kelly-Tyson's tent)."""
+    from conftest import EXAMPLES
+    from sphsoil.lammps_output import last_frame
+
+    h, tau, length, dx = 0.008, 500.0, 0.1, 1e-3
+    lmp_run(EXAMPLES / "desiccation" / "in.desiccation2d",
+            variables={"h": h, "dx": dx, "tau": tau, "model": "none", "strain": 0.0015,
+                       "images": "no"})
+    _, _, d = last_frame(lmp_run.workdir / "soil.dump")
+    column = np.rint(d["c_props[5]"] / dx - 0.5).astype(int)
+    mean = np.array([d["c_props[2]"][column == k].mean() for k in range(column.max() + 1)])
+    x = (np.arange(len(mean)) + 0.5) * dx
+    distance = np.minimum(x, length - x)
+    slope = np.polyfit(distance, mean, 1)[0]
+    print(f"mean stress against the distance from the nearer end: {slope:.4g} Pa/m, tau / h "
+          f"{tau / h:.4g}; in the middle {mean.max():.0f} Pa, tau L / (2 h) "
+          f"{tau * length / (2 * h):.0f}")
+    assert slope == pytest.approx(tau / h, rel=0.10)
+    assert mean.max() == pytest.approx(tau * length / (2 * h), rel=0.10)
