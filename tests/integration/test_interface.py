@@ -7,7 +7,8 @@ from its ends at tau / h."""
 import numpy as np
 import pytest
 
-from sphsoil.lammps_output import thermo_runs
+from conftest import EXAMPLES
+from sphsoil.lammps_output import last_frame, thermo_runs
 
 RHO, TAU = 1330.0, 100.0
 LENGTH, WIDTH, HEIGHT, DX = 0.02, 0.004, 0.004, 1e-3
@@ -112,9 +113,6 @@ def test_mould_stress_builds_up_at_tau_over_h(lmp_run):
     the layer would carry 4.5 kPa; the interface holds only tau per unit length, so the whole
     layer slips and the mean stress across its thickness rises from each end at tau / h to
     tau L / (2 h) = 3.1 kPa in the middle (Kelly-Tyson's tent)."""
-    from conftest import EXAMPLES
-    from sphsoil.lammps_output import last_frame
-
     h, tau, length, dx = 0.008, 500.0, 0.1, 1e-3
     lmp_run(EXAMPLES / "desiccation" / "in.desiccation2d",
             variables={"h": h, "dx": dx, "tau": tau, "model": "none", "strain": 0.0015,
