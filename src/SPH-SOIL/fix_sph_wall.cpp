@@ -238,7 +238,7 @@ void FixSPHWall::post_force(int /*vflag*/)
   const int *type = atom->type;
   const int *mask = atom->mask;
   const imageint *image = atom->image;
-  const double contact = CONTACT_DEPTH * spacing;
+  const double contact = CONTACT_DEPTH * spacing, inv_spacing = 1.0 / spacing;
   double held = 0.0, slipping = 0.0, traction_sum = 0.0;
 
   for (int i = 0; i < atom->nlocal; i++) {
@@ -261,7 +261,7 @@ void FixSPHWall::post_force(int /*vflag*/)
         if (k != axis) held_at[k] = unwrapped[k] - offset[k];
     }
     // the particle's share of the plane: its volume over the spacing
-    const double area = rmass[i] / rho[i] / spacing;
+    const double area = rmass[i] / rho[i] * inv_spacing;
     for (int k = 0; k < 3; k++) f[i][k] += area * traction[k];
     held += 1.0;
     traction_sum += sqrt(traction[0] * traction[0] + traction[1] * traction[1] +

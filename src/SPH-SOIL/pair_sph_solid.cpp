@@ -522,11 +522,11 @@ int PairSPHSolid::find_wall(int mask) const
    relative velocity v_a - v_b = beta (v_a - v_wall).
 ------------------------------------------------------------------------- */
 
-void PairSPHSolid::wall_relative_velocity(int a, int b, double vrel[3]) const
+void PairSPHSolid::wall_relative_velocity(int a, int b, const FixSPHWall *wall,
+                                          double vrel[3]) const
 {
   double **x = atom->x;
   double **v = atom->v;
-  const FixSPHWall *wall = walls[find_wall(atom->mask[b])];
   const double scale =
       no_slip_beta(wall->distance_inside(x[a]), wall->distance_outside(x[b]), wall->beta_max());
   const double *vw = wall->velocity();
@@ -936,8 +936,9 @@ void PairSPHSolid::wall_gradient_pair(int i, int j, double gw, double delx, doub
   const double sg = (a == i) ? 1.0 : -1.0;    // x_a - x_b = sg * del
   const double del[3] = {sg * delx, sg * dely, sg * delz};
   const double ga[3] = {gw * del[0], gw * del[1], gw * del[2]};
+  const FixSPHWall *wall = walls[find_wall(mask[b])];
   double vrel[3];
-  wall_relative_velocity(a, b, vrel);
+  wall_relative_velocity(a, b, wall, vrel);
 
   const double volume_b = volume[b];
   double *La = rows[a] + GRADIENT;
@@ -949,7 +950,6 @@ void PairSPHSolid::wall_gradient_pair(int i, int j, double gw, double delx, doub
     // along the plane: next to an interface that slips, where that stretching is free, it
     // stays out of the moment matrix's tangential block, which would otherwise scale the
     // first row's stretching down to 77 % and leave it in tension while the layer slides
-    const FixSPHWall *wall = walls[find_wall(mask[b])];
     const int n = wall->slips() ? wall->normal_axis() : -1;
     constexpr int vrow[6] = {0, 1, 2, 0, 0, 1}, vcol[6] = {0, 1, 2, 1, 2, 2};
     const double dd[6] = {del[0] * del[0], del[1] * del[1], del[2] * del[2],
@@ -1285,8 +1285,9 @@ void PairSPHSolid::wall_force_pair(int i, int j, double rsq, double delx, double
 
   const double sg = (a == i) ? 1.0 : -1.0;    // x_a - x_b = sg * del
   const double del[3] = {sg * delx, sg * dely, sg * delz};
+  const FixSPHWall *wall = walls[find_wall(mask[b])];
   double vab[3];
-  wall_relative_velocity(a, b, vab);
+  wall_relative_velocity(a, b, wall, vab);
 
   const double r = sqrt(rsq);
   double w, gw;
@@ -1302,7 +1303,6 @@ void PairSPHSolid::wall_force_pair(int i, int j, double rsq, double delx, double
     fn = artificial_stress_factor(w * inv_kernel_at_spacing, stress_exponent) - stress_offset;
   // the virtual particle mirrors a: its stress, and the damage that stress carries; an
   // interface with a shear strength takes none of its shear (fix sph/wall gives its traction)
-  const FixSPHWall *wall = walls[find_wall(mask[b])];
   const double *terms = scratch[a];
   double mirrored[NTERMS];
   if (wall->slips()) {

@@ -137,7 +137,7 @@ class PairSPHSolid : public Pair {
                           double &);
   void check_atoms();
   int find_wall(int mask) const;
-  void wall_relative_velocity(int, int, double *) const;
+  void wall_relative_velocity(int, int, const FixSPHWall *, double *) const;
   void wall_gradient_pair(int, int, double, double, double, double, double **, double *);
   void wall_force_pair(int, int, double, double, double, double, double **, void *);
   void scan_cracks();
