@@ -50,13 +50,18 @@ const char cite_sph_soil[] =
     "}\n\n";
 
 // One scratch row per atom serves both passes.  First pass: velocity gradient, then the
-// moment matrix M (its inverse after the pass).  Force pass: the force terms of
-// sph_momentum.h: (sigma / rho^2) M^-1 and Gray's R.  The gradient is spent by then (fix
-// sph/solid has advanced the stress with it) and M^-1 is read out before P overwrites it.
+// moment matrix M (its inverse after the pass); with the hourglass control then the
+// displacement gradient and the soil's own moment matrix.  Force pass: the force terms of
+// sph_momentum.h: (sigma / rho^2) M^-1 and Gray's R, over the velocity gradient and M.  The
+// gradient is spent by then (fix sph/solid has advanced the stress with it) and M^-1 is read
+// out before P overwrites it; the displacement gradient stays where it is for the force pass.
 constexpr int GRADIENT = 0, NGRADIENT = 9, MOMENT = 9;
+constexpr int DISPLACEMENT_GRADIENT = 15, SOIL_MOMENT = 24;
 static_assert(MOMENT + 6 == PairSPHSolid::NFIRST_PASS, "the first pass's row: gradient, moment");
-constexpr int NSCRATCH =
-    PairSPHSolid::NFIRST_PASS > NTERMS ? PairSPHSolid::NFIRST_PASS : NTERMS;
+static_assert(DISPLACEMENT_GRADIENT == PairSPHSolid::NFIRST_PASS && DISPLACEMENT_GRADIENT >= NTERMS &&
+                  SOIL_MOMENT + 6 == PairSPHSolid::NFIRST_PASS_HOURGLASS,
+              "the hourglass row: the first pass's, displacement gradient, soil moment");
+static_assert(PairSPHSolid::NFIRST_PASS >= NTERMS, "the force terms fit a first-pass row");
 constexpr int PAIR_BLOCK = 16;    // neighbours computed together in one SIMD loop
 constexpr double VISCOSITY_GUARD = 0.01;    // Monaghan's 0.01 h^2 against coincident pairs
 // below h = dp the support holds only nearest neighbours; far above it the cubic spline
@@ -70,14 +75,19 @@ constexpr double DEFAULT_H_OVER_DX = 1.3;
 constexpr double DEFAULT_ALPHA = 1.0, DEFAULT_BETA = 1.0;
 constexpr double DEFAULT_STRESS_EPSILON = 0.3;
 constexpr int DEFAULT_STRESS_EXPONENT = 4;
+constexpr double DEFAULT_HOURGLASS = 0.0;    // off: the paper's scheme
+// the control's stiffness adds to the particle-scale modes' frequency, which the time step
+// (fix sph/solid, from the sound speed) does not allow for beyond a fraction of E
+constexpr double MAX_HOURGLASS = 1.0;
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
 
 PairSPHSolid::PairSPHSolid(LAMMPS *lmp) :
-    Pair(lmp), spacing(0.0), stress_offset(0.0), mean_sound_speed(nullptr), cutoff(0.0),
-    inv_kernel_at_spacing(0.0), viscosity_h_sq_eps(0.0), nmax(0),
-    scratch(nullptr), volume(nullptr),
+    Pair(lmp), spacing(0.0), stress_offset(0.0), mean_sound_speed(nullptr),
+    hourglass_modulus(nullptr), cutoff(0.0), inv_kernel_at_spacing(0.0),
+    viscosity_h_sq_eps(0.0), nmax(0), scratch(nullptr), first_pass_width(NFIRST_PASS),
+    displacement(nullptr), hourglass_active(0), volume(nullptr),
     moments_current(0), scratch_holds(SCRATCH_EMPTY), last_gradient_step(-1), crack_flag(0),
     through_own_cut(0.0),
     crack_active(0), effective_stress_flag(0), crack_cut(nullptr), crack_field(nullptr),
@@ -102,6 +112,8 @@ void PairSPHSolid::set_defaults()
   viscosity_flag = 1;
   alpha = DEFAULT_ALPHA;
   beta = DEFAULT_BETA;
+  hourglass_alpha = DEFAULT_HOURGLASS;
+  hourglass_flag = hourglass_alpha > 0.0;
   artificial_stress_flag = 1;
   stress_epsilon = DEFAULT_STRESS_EPSILON;
   stress_exponent = DEFAULT_STRESS_EXPONENT;
@@ -117,6 +129,7 @@ PairSPHSolid::~PairSPHSolid()
   if (copymode) return;
   memory->destroy(scratch);
   memory->destroy(volume);
+  memory->destroy(displacement);
   memory->destroy(crack_field);
   memory->destroy(crack_zone);
   memory->destroy(crack_cut);
@@ -124,6 +137,7 @@ PairSPHSolid::~PairSPHSolid()
     memory->destroy(setflag);
     memory->destroy(cutsq);
     memory->destroy(mean_sound_speed);
+    memory->destroy(hourglass_modulus);
   }
 }
 
@@ -136,6 +150,7 @@ void PairSPHSolid::allocate()
   memory->create(setflag, n + 1, n + 1, "pair:setflag");
   memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
   memory->create(mean_sound_speed, n + 1, n + 1, "pair:mean_sound_speed");
+  memory->create(hourglass_modulus, n + 1, n + 1, "pair:hourglass_modulus");
   for (int i = 1; i <= n; i++)
     for (int j = i; j <= n; j++) setflag[i][j] = 0;
   materials.assign(n + 1, ElasticMaterial());
@@ -147,6 +162,7 @@ void PairSPHSolid::allocate()
 /* ----------------------------------------------------------------------
    pair_style sph/solid dp [hdx value] [viscosity alpha beta | off]
                            [artificial_stress eps n | off] [continuity yes/no]
+                           [gradient_correction yes/no] [hourglass alpha]
 ------------------------------------------------------------------------- */
 
 void PairSPHSolid::settings(int narg, char **arg)
@@ -184,6 +200,14 @@ void PairSPHSolid::settings(int narg, char **arg)
                      arg[iarg + 1], arg[iarg + 2]);
         iarg += 3;
       }
+    } else if (strcmp(arg[iarg], "hourglass") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style sph/solid hourglass", error);
+      hourglass_alpha = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(hourglass_alpha >= 0.0 && hourglass_alpha <= MAX_HOURGLASS))
+        error->all(FLERR, "Pair style sph/solid: hourglass alpha {} must lie in [0, {}]",
+                   arg[iarg + 1], MAX_HOURGLASS);
+      hourglass_flag = hourglass_alpha > 0.0;
+      iarg += 2;
     } else if (strcmp(arg[iarg], "artificial_stress") == 0) {
       if (iarg + 2 > narg)
         utils::missing_cmd_args(FLERR, "pair_style sph/solid artificial_stress", error);
@@ -414,6 +438,17 @@ void PairSPHSolid::init_style()
                "give cut through, or none");
   through_own_cut = through_fixes > 0 ? 1.0 : 0.0;
   if (crack_flag && !crack_field) nmax = 0;    // regrow with the crack arrays
+  if (hourglass_flag && !correction_flag)
+    error->all(FLERR, "Pair style sph/solid: hourglass needs gradient_correction yes, which "
+               "makes the displacement gradient exact for a linear field");
+  const int width = hourglass_flag ? NFIRST_PASS_HOURGLASS : NFIRST_PASS;
+  if (width != first_pass_width || (hourglass_flag && !displacement)) nmax = 0;    // regrow
+  first_pass_width = width;
+  hourglass_active = 0;
+  // first-pass sums and the density rate back; forward the force terms, density, damage and
+  // cut, and for the hourglass control the displacement gradient
+  comm_reverse = first_pass_width + 1;
+  comm_forward = NTERMS + 3 + (hourglass_flag ? NGRADIENT : 0);
   crack_active = 0;
 
   check_atoms();
@@ -471,6 +506,8 @@ double PairSPHSolid::init_one(int i, int j)
                material_set[i] ? j : i, material_set[i] ? j : i, material_set[i] ? j : i);
   mean_sound_speed[i][j] = mean_sound_speed[j][i] =
       0.5 * (materials[i].sound_speed() + materials[j].sound_speed());
+  hourglass_modulus[i][j] = hourglass_modulus[j][i] =
+      hourglass_alpha * 0.5 * (materials[i].youngs_modulus + materials[j].youngs_modulus);
   return cutoff;
 }
 
@@ -492,12 +529,14 @@ void PairSPHSolid::grow_atom_arrays()
     nmax = atom->nmax;
     memory->destroy(scratch);
     memory->destroy(volume);
+    memory->destroy(displacement);
     memory->destroy(crack_field);
     memory->destroy(crack_zone);
     memory->destroy(crack_cut);
     crack_field_step = -1;
-    memory->create(scratch, nmax, NSCRATCH, "pair:scratch");
+    memory->create(scratch, nmax, first_pass_width, "pair:scratch");
     memory->create(volume, nmax, "pair:volume");
+    if (hourglass_flag) memory->create(displacement, nmax, 3, "pair:displacement");
     if (crack_flag) {
       memory->create(crack_field, nmax, NCRACK_FIELD, "pair:crack_field");
       memory->create(crack_zone, nmax, "pair:crack_zone");
@@ -555,6 +594,7 @@ void PairSPHSolid::compute_velocity_gradient()
   const int newton_pair = force->newton_pair;
 
   for (int i = 0; i < nall; i++) volume[i] = rmass[i] / rho[i];
+  if (hourglass_flag) update_displacements();
   // the cracks of the damage the step starts from: the last force pass saw that damage
   // and stress, and its crack field serves while the atoms and ghosts are the same ones
   // (the positions have moved by one step since, far less than a particle)
@@ -576,6 +616,25 @@ void PairSPHSolid::compute_velocity_gradient()
   last_gradient_step = update->ntimestep;
   moments_current = 1;
   scratch_holds = SCRATCH_FIRST_PASS;
+}
+
+/* ----------------------------------------------------------------------
+   u = x - x0 of the local atoms (unwrapped across periodic boundaries), then
+   to the ghosts: an image carries its owner's displacement
+------------------------------------------------------------------------- */
+
+void PairSPHSolid::update_displacements()
+{
+  double **x = atom->x;
+  double **x0 = atom->x0;
+  const imageint *image = atom->image;
+  for (int i = 0; i < atom->nlocal; i++) {
+    double unwrapped[3];
+    domain->unmap(x[i], image[i], unwrapped);
+    for (int c = 0; c < 3; c++) displacement[i][c] = unwrapped[c] - x0[i][c];
+  }
+  comm_stage = COMM_DISPLACEMENT;
+  comm->forward_comm(this);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -753,6 +812,11 @@ void PairSPHSolid::correct_gradients(int from, int to)
     for (int k = 0; k < 6; k++) row[MOMENT + k] = inverse[k];
     for (int k = 0; k < NGRADIENT; k++) raw[k] = row[GRADIENT + k];
     multiply_symmetric_right(raw, inverse, row + GRADIENT);
+    if (hourglass_flag) {
+      invert_moment(row + SOIL_MOMENT, dimension, inverse);
+      for (int k = 0; k < NGRADIENT; k++) raw[k] = row[DISPLACEMENT_GRADIENT + k];
+      multiply_symmetric_right(raw, inverse, row + DISPLACEMENT_GRADIENT);
+    }
   }
 }
 
@@ -781,7 +845,7 @@ int PairSPHSolid::first_pass_atoms() const
 void PairSPHSolid::clear_first_pass(int from, int to, double **rows, double *drho)
 {
   for (int i = from; i < to; i++) {
-    for (int k = 0; k < NFIRST_PASS; k++) rows[i][k] = 0.0;
+    for (int k = 0; k < first_pass_width; k++) rows[i][k] = 0.0;
     drho[i] = 0.0;
   }
 }
@@ -798,8 +862,13 @@ void PairSPHSolid::run_gradient_pass(int ifrom, int ito, double **rows, double *
   switch (key) {
 #define SPH_SOIL_GRADIENT_CASE(D, N, C) \
   case (D == 3) << 2 | N << 1 | C: \
-    if (crack_active) gradient_pass<D, N, C, 1>(ifrom, ito, rows, drho); \
-    else gradient_pass<D, N, C, 0>(ifrom, ito, rows, drho); \
+    if (hourglass_flag) { \
+      if (crack_active) gradient_pass<D, N, C, 1, 1>(ifrom, ito, rows, drho); \
+      else gradient_pass<D, N, C, 0, 1>(ifrom, ito, rows, drho); \
+    } else { \
+      if (crack_active) gradient_pass<D, N, C, 1, 0>(ifrom, ito, rows, drho); \
+      else gradient_pass<D, N, C, 0, 0>(ifrom, ito, rows, drho); \
+    } \
     break;
     SPH_SOIL_GRADIENT_CASE(2, 0, 0)
     SPH_SOIL_GRADIENT_CASE(2, 0, 1)
@@ -818,7 +887,7 @@ void PairSPHSolid::run_gradient_pass(int ifrom, int ito, double **rows, double *
    tensors (in 2D the z row and column stay zero: plane strain)
 ------------------------------------------------------------------------- */
 
-template <int DIM, int NEWTON, int CORRECT, int CRACK>
+template <int DIM, int NEWTON, int CORRECT, int CRACK, int HOURGLASS>
 void PairSPHSolid::gradient_pass(int ifrom, int ito, double **rows, double *drho)
 {
   double **x = atom->x;
@@ -843,6 +912,8 @@ void PairSPHSolid::gradient_pass(int ifrom, int ito, double **rows, double *drho
   const double *cut = crack_cut;
   const double *zone = crack_zone;
   const double through = through_own_cut;
+  // the hourglass control's sums: the displacement gradient and the soil's moment matrix
+  double **u = displacement;
 
   for (int ii = ifrom; ii < ito; ii++) {
     const int i = ilist[ii];
@@ -907,6 +978,26 @@ void PairSPHSolid::gradient_pass(int ifrom, int ito, double **rows, double *drho
           const double dd = -gw * del[mrow[k]] * del[mcol[k]];
           Mi[k] += volume_j * dd;
           if (NEWTON || j < nlocal) Mj[mslot[k]] += volume_ij * dd;
+        }
+      }
+      if (HOURGLASS) {
+        // the same sums of u and of the soil's pairs alone: the virtual particles of a wall
+        // have no displacement of their own
+        double *Gi = rows[i] + DISPLACEMENT_GRADIENT, *Gj = rows[j] + DISPLACEMENT_GRADIENT;
+        double *Si = rows[i] + SOIL_MOMENT, *Sj = rows[j] + SOIL_MOMENT;
+        const bool to_j = NEWTON || j < nlocal;
+        for (int r = 0; r < DIM; r++) {
+          const double du = u[j][r] - u[i][r];
+          for (int c = 0; c < DIM; c++) {
+            const double outer = du * g[c];
+            Gi[3 * r + c] += volume_j * outer;
+            if (to_j) Gj[3 * r + c] += volume_ij * outer;
+          }
+        }
+        for (int k = 0; k < NMOMENT; k++) {
+          const double dd = -gw * del[mrow[k]] * del[mcol[k]];
+          Si[mslot[k]] += volume_j * dd;
+          if (to_j) Sj[mslot[k]] += volume_ij * dd;
         }
       }
     }
@@ -974,6 +1065,8 @@ void PairSPHSolid::prepare_force_terms()
   moments_current = 0;
   // the cracks of the state just advanced, which the force pass sees
   crack_active = crack_flag && any_damage();
+  // the hourglass control needs this step's displacement gradients
+  hourglass_active = hourglass_flag && scratch_holds == SCRATCH_FIRST_PASS;
 
   scratch_holds = SCRATCH_FORCE_TERMS;
   force_term_loops();
@@ -1044,8 +1137,13 @@ void PairSPHSolid::run_force_pass(int ifrom, int ito, double **f, void *tally_co
   switch (key) {
 #define SPH_SOIL_FORCE_CASE(D, N, T, V, S) \
   case (D == 3) << 4 | N << 3 | T << 2 | V << 1 | S: \
-    if (crack_active) force_pass<D, N, T, V, S, 1>(ifrom, ito, f, tally_context); \
-    else force_pass<D, N, T, V, S, 0>(ifrom, ito, f, tally_context); \
+    if (hourglass_active) { \
+      if (crack_active) force_pass<D, N, T, V, S, 1, 1>(ifrom, ito, f, tally_context); \
+      else force_pass<D, N, T, V, S, 0, 1>(ifrom, ito, f, tally_context); \
+    } else { \
+      if (crack_active) force_pass<D, N, T, V, S, 1, 0>(ifrom, ito, f, tally_context); \
+      else force_pass<D, N, T, V, S, 0, 0>(ifrom, ito, f, tally_context); \
+    } \
     break;
 #define SPH_SOIL_FORCE_CASES(D, N, T) \
   SPH_SOIL_FORCE_CASE(D, N, T, 0, 0) SPH_SOIL_FORCE_CASE(D, N, T, 0, 1) \
@@ -1133,7 +1231,7 @@ double PairSPHSolid::kinetic_over_strain_energy(int groupbit, double moving) con
 
 /* ---------------------------------------------------------------------- */
 
-template <int DIM, int NEWTON, int TALLY, int VISCOUS, int STABILISED, int CRACK>
+template <int DIM, int NEWTON, int TALLY, int VISCOUS, int STABILISED, int CRACK, int HOURGLASS>
 void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_context)
 {
   // flat views of LAMMPS's contiguous per-atom arrays, for gathers in the SIMD loop
@@ -1152,7 +1250,8 @@ void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_contex
   const double inv_w_spacing = inv_kernel_at_spacing, offset = stress_offset;
   const int exponent = stress_exponent, walls_present = wall_groupbits;
   const double *tf = scratch[0];
-  constexpr int stride = NSCRATCH;
+  const int stride = first_pass_width;
+  const double *uf = HOURGLASS ? displacement[0] : nullptr;
   const double *zone = crack_zone;
   const double through = through_own_cut;
   const double *cut = crack_cut;
@@ -1171,6 +1270,7 @@ void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_contex
     // pairs of two atoms in the crack zone may be cracked: they carry the weights of sph_crack.h
     const bool cracked_i = CRACK && zone[i] > 0.0;
     const double *speed_i = mean_sound_speed[type[i]];
+    const double *hourglass_modulus_i = HOURGLASS ? hourglass_modulus[type[i]] : nullptr;
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     double fi[3] = {0.0, 0.0, 0.0};
@@ -1212,6 +1312,15 @@ void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_contex
           pi_ab = artificial_viscosity(vdotx, rsq, h, h_sq_eps, speed_i[type[j]], rho_i + rho[j],
                                        visc_alpha, visc_beta);
         }
+        // the hourglass control's pair tension enters T as a negative pressure
+        double hourglass_t = 0.0;
+        if (HOURGLASS) {
+          const double stretch =
+              unresolved_stretch<DIM>(uf + 3 * i, uf + 3 * j, del, rsq + h_sq_eps,
+                                      terms_i + DISPLACEMENT_GRADIENT,
+                                      terms_j + DISPLACEMENT_GRADIENT);
+          hourglass_t = hourglass_tension(stretch, hourglass_modulus_i[type[j]], rho_i, rho[j]);
+        }
         if (STABILISED) fn = artificial_stress_factor(w * inv_w_spacing, exponent) - offset;
         double t[3][3];
         if (CRACK) {
@@ -1228,10 +1337,16 @@ void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_contex
           const double share_j =
               cut_pair ? pair_weight(through * cut[j], cut[i], crossing) : 1.0;
           const double share_stabilised = cut_pair ? 1.0 - max3(cut[i], cut[j], crossing) : 1.0;
-          momentum_pair_tensor<DIM, STABILISED, 1>(terms_i, terms_j, pi_ab, fn, share_i, share_j,
-                                                   share_stabilised, t);
-        } else
-          momentum_pair_tensor<DIM, STABILISED, 0>(terms_i, terms_j, pi_ab, fn, 1.0, 1.0, 1.0, t);
+          // the opening of a crack is no hourglass mode: the control takes the
+          // stabilisation's share, none across a crack
+          const double viscous = HOURGLASS ? pi_ab - share_stabilised * hourglass_t : pi_ab;
+          momentum_pair_tensor<DIM, STABILISED, 1>(terms_i, terms_j, viscous, fn, share_i,
+                                                   share_j, share_stabilised, t);
+        } else {
+          const double viscous = HOURGLASS ? pi_ab - hourglass_t : pi_ab;
+          momentum_pair_tensor<DIM, STABILISED, 0>(terms_i, terms_j, viscous, fn, 1.0, 1.0, 1.0,
+                                                   t);
+        }
         // force on i: m_i m_j T grad_i W_ij with grad_i W_ij = gw del
         const double scale = use ? mass_i * rmass[j] * gw : 0.0;
         for (int a = 0; a < DIM; a++) {
@@ -1353,6 +1468,11 @@ int PairSPHSolid::pack_forward_comm(int n, int *list, double *buf, int /*pbc_fla
     for (int k = 0; k < n; k++) buf[m++] = crack_cut[list[k]];
     return m;
   }
+  if (comm_stage == COMM_DISPLACEMENT) {
+    for (int k = 0; k < n; k++)
+      for (int c = 0; c < 3; c++) buf[m++] = displacement[list[k]][c];
+    return m;
+  }
   // the force terms with the density and damage they were computed from
   for (int k = 0; k < n; k++) {
     const int j = list[k];
@@ -1362,6 +1482,8 @@ int PairSPHSolid::pack_forward_comm(int n, int *list, double *buf, int /*pbc_fla
       buf[m++] = atom->damage[j];
       buf[m++] = crack_active ? crack_cut[j] : 0.0;
     }
+    if (hourglass_active)
+      for (int c = 0; c < NGRADIENT; c++) buf[m++] = scratch[j][DISPLACEMENT_GRADIENT + c];
   }
   return m;
 }
@@ -1380,6 +1502,11 @@ void PairSPHSolid::unpack_forward_comm(int n, int first, double *buf)
     for (int i = first; i < first + n; i++) crack_cut[i] = buf[m++];
     return;
   }
+  if (comm_stage == COMM_DISPLACEMENT) {
+    for (int i = first; i < first + n; i++)
+      for (int c = 0; c < 3; c++) displacement[i][c] = buf[m++];
+    return;
+  }
   for (int i = first; i < first + n; i++) {
     for (int c = 0; c < NTERMS; c++) scratch[i][c] = buf[m++];
     atom->rho[i] = buf[m++];
@@ -1387,6 +1514,8 @@ void PairSPHSolid::unpack_forward_comm(int n, int first, double *buf)
       atom->damage[i] = buf[m++];
       crack_cut[i] = buf[m++];
     }
+    if (hourglass_active)
+      for (int c = 0; c < NGRADIENT; c++) scratch[i][DISPLACEMENT_GRADIENT + c] = buf[m++];
   }
 }
 
@@ -1400,7 +1529,7 @@ int PairSPHSolid::pack_reverse_comm(int n, int first, double *buf)
       for (int c = 0; c < NCRACK_FIELD; c++) buf[m++] = crack_field[i][c];
     return m;
   }
-  const int n_values = correction_flag ? NFIRST_PASS : NGRADIENT;
+  const int n_values = correction_flag ? first_pass_width : NGRADIENT;
   for (int i = first; i < first + n; i++) {
     for (int k = 0; k < n_values; k++) buf[m++] = scratch[i][k];
     buf[m++] = atom->drho[i];
@@ -1423,7 +1552,7 @@ void PairSPHSolid::unpack_reverse_comm(int n, int *list, double *buf)
     }
     return;
   }
-  const int n_values = correction_flag ? NFIRST_PASS : NGRADIENT;
+  const int n_values = correction_flag ? first_pass_width : NGRADIENT;
   for (int k = 0; k < n; k++) {
     const int j = list[k];
     for (int c = 0; c < n_values; c++) scratch[j][c] += buf[m++];
@@ -1446,6 +1575,7 @@ void PairSPHSolid::write_restart_settings(FILE *fp)
   fwrite(&continuity_flag, sizeof(int), 1, fp);
   fwrite(&correction_flag, sizeof(int), 1, fp);
   fwrite(&stress_form, sizeof(int), 1, fp);
+  fwrite(&hourglass_alpha, sizeof(double), 1, fp);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1464,6 +1594,7 @@ void PairSPHSolid::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &continuity_flag, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &correction_flag, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &stress_form, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &hourglass_alpha, sizeof(double), 1, fp, nullptr, error);
   }
   MPI_Bcast(&spacing, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&h_over_dx, 1, MPI_DOUBLE, 0, world);
@@ -1476,6 +1607,8 @@ void PairSPHSolid::read_restart_settings(FILE *fp)
   MPI_Bcast(&continuity_flag, 1, MPI_INT, 0, world);
   MPI_Bcast(&correction_flag, 1, MPI_INT, 0, world);
   MPI_Bcast(&stress_form, 1, MPI_INT, 0, world);
+  MPI_Bcast(&hourglass_alpha, 1, MPI_DOUBLE, 0, world);
+  hourglass_flag = hourglass_alpha > 0.0;
 
   setup_kernel();
 }
@@ -1572,7 +1705,8 @@ void PairSPHSolid::write_data_all(FILE *fp)
 double PairSPHSolid::memory_usage()
 {
   double bytes = Pair::memory_usage();
-  bytes += (double) nmax * (NSCRATCH + 1) * sizeof(double);
+  bytes += (double) nmax * (first_pass_width + 1) * sizeof(double);
+  if (hourglass_flag) bytes += (double) nmax * 3 * sizeof(double);
   if (crack_flag) bytes += (double) nmax * (NCRACK_FIELD + 2) * sizeof(double);
   return bytes;
 }

@@ -27,6 +27,9 @@ class PairSPHSolid : public Pair {
  public:
   // first-pass sums per atom: the velocity gradient (9) and the moment matrix (6)
   static constexpr int NFIRST_PASS = 15;
+  // with the hourglass control also the displacement gradient (9) and the moment matrix of
+  // the soil's pairs alone (6), which corrects it
+  static constexpr int NFIRST_PASS_HOURGLASS = 30;
   // a crack field row: the gradient of the cut field and the largest cut among the
   // neighbours (sph_crack.h)
   static constexpr int NCRACK_FIELD = 4, CRACK_LARGEST = 3;
@@ -81,6 +84,8 @@ class PairSPHSolid : public Pair {
   double h_over_dx;
   int viscosity_flag;
   double alpha, beta;              // Monaghan's artificial viscosity
+  int hourglass_flag;
+  double hourglass_alpha;          // stiffness of the hourglass control, in units of E
   int artificial_stress_flag;
   double stress_epsilon;           // Gray's eps
   int stress_exponent;             // Gray's n
@@ -96,6 +101,7 @@ class PairSPHSolid : public Pair {
   std::vector<double> fracture_energies;
   std::vector<int> material_set;
   double **mean_sound_speed;       // (c_i + c_j) / 2 for each type pair
+  double **hourglass_modulus;      // hourglass_alpha (E_i + E_j) / 2 for each type pair
 
   SPHSoil::CubicSplineKernel kernel;
   double cutoff;                   // kernel support 2h
@@ -105,6 +111,9 @@ class PairSPHSolid : public Pair {
   // per atom (local + ghost), grown with atom->nmax
   int nmax;
   double **scratch;                // per-atom terms of the two passes, see the .cpp
+  int first_pass_width;            // NFIRST_PASS, or NFIRST_PASS_HOURGLASS
+  double **displacement;           // u = x - x0 (unwrapped), for the hourglass control
+  int hourglass_active;            // this force pass has the step's displacement gradients
   double *volume;                  // m / rho
   int moments_current;             // M^-1 holds the current positions
   enum { SCRATCH_EMPTY, SCRATCH_FIRST_PASS, SCRATCH_FORCE_TERMS };
@@ -121,7 +130,7 @@ class PairSPHSolid : public Pair {
   double *crack_zone;              // > 0 where a pair of the atom can be cut
   bigint crack_field_step;         // step of the force pass that last computed the field
   std::vector<class FixSPHDamage *> damage_fixes;    // they own each atom's strength
-  enum { COMM_TERMS, COMM_FIRST_PASS, COMM_CRACKS, COMM_CUTS };
+  enum { COMM_TERMS, COMM_FIRST_PASS, COMM_CRACKS, COMM_CUTS, COMM_DISPLACEMENT };
   int comm_stage;
 
   // virtual-particle walls
@@ -157,6 +166,7 @@ class PairSPHSolid : public Pair {
   void prepare_force_terms();
   void compute_force_terms(int, int);
   void correct_gradients(int, int);
+  void update_displacements();
 
   // the loops over atoms, and where their sums go: the /omp variant threads them
   virtual void gradient_loops();
@@ -170,10 +180,11 @@ class PairSPHSolid : public Pair {
   int first_pass_atoms() const;
   void clear_first_pass(int, int, double **, double *);
   void run_force_pass(int, int, double **, void *);
-  // CRACK: some particle is damaged and cracks cut pairs (crack_active)
-  template <int DIM, int NEWTON, int CORRECT, int CRACK>
+  // CRACK: some particle is damaged and cracks cut pairs (crack_active); HOURGLASS: the
+  // hourglass control is on and has this step's displacement gradients (hourglass_active)
+  template <int DIM, int NEWTON, int CORRECT, int CRACK, int HOURGLASS>
   void gradient_pass(int, int, double **, double *);
-  template <int DIM, int NEWTON, int TALLY, int VISCOUS, int STABILISED, int CRACK>
+  template <int DIM, int NEWTON, int TALLY, int VISCOUS, int STABILISED, int CRACK, int HOURGLASS>
   void force_pass(int, int, double **, void *);
 };
 

@@ -64,6 +64,11 @@ CASES = {
                            r"viscosity alpha -1 and beta 0 must be >= 0"),
     "artificial stress exponent 0": (dict(pair_style="sph/solid 0.001 artificial_stress 0.3 0"),
                                      r"artificial_stress exponent 0 must be 1 to 16"),
+    "hourglass above one": (dict(pair_style="sph/solid 0.001 hourglass 1.5"),
+                            r"Pair style sph/solid: hourglass alpha 1.5 must lie in \[0, 1\]"),
+    "hourglass without the gradient correction": (
+        dict(pair_style="sph/solid 0.001 hourglass 0.3 gradient_correction no"),
+        r"Pair style sph/solid: hourglass needs gradient_correction yes"),
     "unknown fix keyword": (dict(fix_style="sph/solid clf 0.3"),
                             r"Fix sph/solid: unknown keyword clf"),
     "cfl above one": (dict(fix_style="sph/solid cfl 2"), r"Fix sph/solid: cfl 2 must lie in"),

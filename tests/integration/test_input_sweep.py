@@ -174,6 +174,8 @@ STYLES = {
                 ("0.3", Real("epsilon", 0.0, 1.0, True, False)),
                 ("4", Integer("exponent", 1, 16, False, False)),
                 ("mean_free", Word("form", "mean_free", "gray", optional=True)),
+                ("hourglass", Keyword("hourglass")),
+                ("0.3", Real("hourglass", 0.0, 1.0, False, False)),
                 ("gradient_correction", Keyword("gradient_correction")),
                 ("yes", Boolean("gradient_correction")),
                 ("continuity", Keyword("continuity")), ("no", Boolean("continuity"))]),

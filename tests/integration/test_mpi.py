@@ -26,7 +26,7 @@ group           soil type 1
 group           base type 2
 set             group all mass $(1330*1e-9)
 set             group all sph/rho 1330
-pair_style      sph/solid 1e-3 gradient_correction ${correction}
+pair_style      sph/solid 1e-3 gradient_correction ${correction} @PAIR_EXTRA@
 pair_coeff      * * 4e6 0.2 1330
 variable        vx atom 0.05*sin(x/0.004)*z/0.006
 variable        vz atom 0.03*cos(y/0.003)*z/0.006
@@ -46,9 +46,10 @@ run             200
 CRACK_BAND = "fix damage soil sph/damage strength 1 1000 energy 1 1e-3"
 
 
-def final_state(lmp_run, nprocs, newton, correction, grid="* * *", extra_args=(), damage=""):
+def final_state(lmp_run, nprocs, newton, correction, grid="* * *", extra_args=(), damage="",
+                pair_extra=""):
     px, py, pz = grid.split()
-    lmp_run.script(INPUT.replace("${damage}", damage),
+    lmp_run.script(INPUT.replace("${damage}", damage).replace("@PAIR_EXTRA@", pair_extra),
                    variables={"newton": newton, "correction": correction,
                               "px": px, "py": py, "pz": pz}, nprocs=nprocs,
                    extra_args=extra_args)
@@ -146,3 +147,21 @@ def test_nonlocal_onset_agrees_on_one_two_and_three_ranks(lmp_run):
     for nprocs, newton, grid in ((2, "on", "2 1 1"), (3, "on", "1 1 3"), (2, "off", "* * *")):
         other = final_state(lmp_run, nprocs, newton, "yes", grid, damage=NONLOCAL_CRACK_BAND)
         assert_agrees(other, reference, (nprocs, newton, grid), damage=True, stresses=False)
+
+
+def test_hourglass_control_agrees_on_ranks_newton_and_threads(lmp_run):
+    """The hourglass control's displacements and displacement gradients reach the ghosts (the
+    block is periodic along y, where an image carries its owner's displacement), under the
+    crack band: the same state on 1, 2 and 3 ranks, newton off and two threads."""
+    control = "hourglass 0.3"
+    reference = final_state(lmp_run, 1, "on", "yes", damage=CRACK_BAND, pair_extra=control)
+    plain = final_state(lmp_run, 1, "on", "yes", damage=CRACK_BAND)
+    # the control acts on this block: the state differs from the one without it
+    assert np.abs(reference["xu"] - plain["xu"]).max() > 1e-6 * np.abs(plain["xu"]).max()
+    for nprocs, newton, grid in ((2, "on", "1 2 1"), (3, "on", "1 1 3"), (2, "off", "* * *")):
+        other = final_state(lmp_run, nprocs, newton, "yes", grid, damage=CRACK_BAND,
+                            pair_extra=control)
+        assert_agrees(other, reference, (nprocs, newton, grid), damage=True)
+    threaded = final_state(lmp_run, 1, "on", "yes", damage=CRACK_BAND, pair_extra=control,
+                           extra_args=("-sf", "omp", "-pk", "omp", "2"))
+    assert_agrees(threaded, reference, "2 threads", damage=True)

@@ -107,3 +107,63 @@ TEST(ArtificialStress, LatticeMeanOfThePairFactor)
   const CubicSplineKernel w2(1.3, 2);
   EXPECT_GT(artificial_stress_lattice_mean(w2, 1.0, 2, 4), kappa3);
 }
+
+TEST(HourglassControl, LinearFieldHasNoUnresolvedStretch)
+{
+  // u = G x + t with a general G (stretching, shear and rotation): any pair's displacement is
+  // what the gradients predict
+  const double G[9] = {0.013, -0.2, 0.05, 0.2, -0.004, 0.03, -0.05, -0.03, 0.02};
+  const double t[3] = {1e-3, -2e-3, 5e-4};
+  const double xa[3] = {0.3e-3, -0.1e-3, 0.7e-3}, xb[3] = {-0.6e-3, 0.4e-3, 0.2e-3};
+  double ua[3], ub[3], del[3], rsq = 0.0;
+  for (int c = 0; c < 3; c++) {
+    ua[c] = t[c];
+    ub[c] = t[c];
+    for (int d = 0; d < 3; d++) {
+      ua[c] += G[3 * c + d] * xa[d];
+      ub[c] += G[3 * c + d] * xb[d];
+    }
+    del[c] = xa[c] - xb[c];
+    rsq += del[c] * del[c];
+  }
+  EXPECT_NEAR(unresolved_stretch<3>(ua, ub, del, rsq, G, G), 0.0, 1e-15);
+  // a pair stretched beyond the gradients' prediction by 1 % of its length
+  for (int c = 0; c < 3; c++) ua[c] += 0.01 * del[c];
+  EXPECT_NEAR(unresolved_stretch<3>(ua, ub, del, rsq, G, G), 0.01, 1e-15);
+  EXPECT_NEAR(hourglass_tension(0.01, 0.1 * 4e6, 1330.0, 1300.0), 0.01 * 0.1 * 4e6 / (1330.0 * 1300.0),
+              1e-12);
+}
+
+TEST(HourglassControl, AlternatingModeIsWhatTheGradientMisses)
+{
+  // on the square lattice a displacement a (-1)^(i + j) along x: the corrected kernel sums of
+  // the displacement gradient at a particle add up to zero (the mode costs no strain energy),
+  // while each nearest pair along x is compressed by 2 a / dp
+  const double dp = 1e-3, a = 1e-6;
+  const CubicSplineKernel w(1.3 * dp, 2);
+  const double volume = dp * dp;
+  double G[4] = {0.0, 0.0, 0.0, 0.0}, M[3] = {0.0, 0.0, 0.0};
+  for (int i = -3; i <= 3; i++)
+    for (int j = -3; j <= 3; j++) {
+      const double r = dp * std::sqrt(double(i * i + j * j));
+      if (i == 0 && j == 0) continue;
+      if (r >= 2.6 * dp) continue;
+      const double gw = w.gradient_over_r(r);
+      const double del[2] = {-i * dp, -j * dp};    // x_a - x_b, a at the origin
+      const double du = a * (((i + j) % 2 == 0) ? 1.0 : -1.0) - a;
+      for (int c = 0; c < 2; c++) G[c] += volume * du * gw * del[c];
+      M[0] += -volume * gw * del[0] * del[0];
+      M[1] += -volume * gw * del[1] * del[1];
+      M[2] += -volume * gw * del[0] * del[1];
+    }
+  EXPECT_NEAR(G[0] / M[0], 0.0, 1e-12);
+  EXPECT_NEAR(G[1], 0.0, 1e-18);
+  const double gradient[9] = {G[0] / M[0], 0, 0, 0, 0, 0, 0, 0, 0};
+  const double ua[3] = {a, 0.0, 0.0}, ub[3] = {-a, 0.0, 0.0}, del[3] = {-dp, 0.0, 0.0};
+  const double stretch = unresolved_stretch<2>(ua, ub, del, dp * dp, gradient, gradient);
+  EXPECT_NEAR(stretch, -2.0 * a / dp, 1e-12 * a / dp);
+  // the pair pushes a back: T < 0 along grad_a W = gw x_ab, with gw < 0 and x_ab along -x
+  const double T = hourglass_tension(stretch, 0.3 * 4e6, 1330.0, 1330.0);
+  const double force_on_a = T * w.gradient_over_r(dp) * del[0];
+  EXPECT_LT(force_on_a, 0.0);
+}

@@ -36,7 +36,7 @@ int this_thread()
 /* ---------------------------------------------------------------------- */
 
 PairSPHSolidOMP::PairSPHSolidOMP(LAMMPS *lmp) :
-    PairSPHSolid(lmp), ThrOMP(lmp, THR_PAIR), thread_nmax(0), split_build_step(-1)
+    PairSPHSolid(lmp), ThrOMP(lmp, THR_PAIR), thread_nmax(0), thread_width(0), split_build_step(-1)
 {
   suffix_flag |= Suffix::OMP;
   respa_enable = 0;
@@ -64,13 +64,16 @@ void PairSPHSolidOMP::free_thread_arrays()
 
 void PairSPHSolidOMP::grow_thread_arrays(int nthreads)
 {
-  if (atom->nmax <= thread_nmax && (int) thread_rows.size() == nthreads - 1) return;
+  if (atom->nmax <= thread_nmax && (int) thread_rows.size() == nthreads - 1 &&
+      thread_width == first_pass_width)
+    return;
   free_thread_arrays();
   thread_nmax = atom->nmax;
+  thread_width = first_pass_width;
   thread_rows.assign(nthreads - 1, nullptr);
   thread_drho.assign(nthreads - 1, nullptr);
   for (int t = 0; t < nthreads - 1; t++) {
-    memory->create(thread_rows[t], thread_nmax, NFIRST_PASS, "pair:thread_rows");
+    memory->create(thread_rows[t], thread_nmax, first_pass_width, "pair:thread_rows");
     memory->create(thread_drho[t], thread_nmax, "pair:thread_drho");
   }
 }
@@ -134,7 +137,7 @@ void PairSPHSolidOMP::gradient_loops()
     loop_setup_thr(from, to, slice_tid, nclear, nthreads);
     for (int t = 0; t < nthreads - 1; t++)
       for (int i = from; i < to; i++) {
-        for (int k = 0; k < NFIRST_PASS; k++) scratch[i][k] += thread_rows[t][i][k];
+        for (int k = 0; k < first_pass_width; k++) scratch[i][k] += thread_rows[t][i][k];
         atom->drho[i] += thread_drho[t][i];
       }
   }
@@ -262,6 +265,6 @@ double PairSPHSolidOMP::memory_usage()
 {
   double bytes = memory_usage_thr();
   bytes += PairSPHSolid::memory_usage();
-  bytes += (double) thread_rows.size() * thread_nmax * (NFIRST_PASS + 1) * sizeof(double);
+  bytes += (double) thread_rows.size() * thread_nmax * (first_pass_width + 1) * sizeof(double);
   return bytes;
 }

@@ -41,6 +41,7 @@ class PairSPHSolidOMP : public PairSPHSolid, public ThrOMP {
   std::vector<double **> thread_rows;
   std::vector<double *> thread_drho;
   int thread_nmax;
+  int thread_width;    // the first-pass row width the thread rows were made for
   // thread t runs the list's atoms [pair_split[t], pair_split[t+1]): equal shares of the
   // pairs, set for the list built at step split_build_step
   std::vector<int> pair_split;
