@@ -76,8 +76,9 @@ constexpr double DEFAULT_ALPHA = 1.0, DEFAULT_BETA = 1.0;
 constexpr double DEFAULT_STRESS_EPSILON = 0.3;
 constexpr int DEFAULT_STRESS_EXPONENT = 4;
 constexpr double DEFAULT_HOURGLASS = 0.0;    // off: the paper's scheme
-// the control's stiffness adds to the particle-scale modes' frequency, which the time step
-// (fix sph/solid, from the sound speed) does not allow for beyond a fraction of E
+// at alpha E the control is as stiff as the soil on the particle-scale mode; beyond that it
+// would set the particles' response instead of the material (the mould's bottom rows fail
+// already at 1, doc/desiccation.md)
 constexpr double MAX_HOURGLASS = 1.0;
 }    // namespace
 
