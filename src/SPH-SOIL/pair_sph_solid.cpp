@@ -114,7 +114,6 @@ void PairSPHSolid::set_defaults()
   alpha = DEFAULT_ALPHA;
   beta = DEFAULT_BETA;
   hourglass_alpha = DEFAULT_HOURGLASS;
-  hourglass_flag = hourglass_alpha > 0.0;
   artificial_stress_flag = 1;
   stress_epsilon = DEFAULT_STRESS_EPSILON;
   stress_exponent = DEFAULT_STRESS_EXPONENT;
@@ -207,8 +206,7 @@ void PairSPHSolid::settings(int narg, char **arg)
       if (!(hourglass_alpha >= 0.0 && hourglass_alpha <= MAX_HOURGLASS))
         error->all(FLERR, "Pair style sph/solid: hourglass alpha {} must lie in [0, {}]",
                    arg[iarg + 1], MAX_HOURGLASS);
-      hourglass_flag = hourglass_alpha > 0.0;
-      iarg += 2;
+          iarg += 2;
     } else if (strcmp(arg[iarg], "artificial_stress") == 0) {
       if (iarg + 2 > narg)
         utils::missing_cmd_args(FLERR, "pair_style sph/solid artificial_stress", error);
@@ -439,17 +437,17 @@ void PairSPHSolid::init_style()
                "give cut through, or none");
   through_own_cut = through_fixes > 0 ? 1.0 : 0.0;
   if (crack_flag && !crack_field) nmax = 0;    // regrow with the crack arrays
-  if (hourglass_flag && !correction_flag)
+  if (hourglass_on() && !correction_flag)
     error->all(FLERR, "Pair style sph/solid: hourglass needs gradient_correction yes, which "
                "makes the displacement gradient exact for a linear field");
-  const int width = hourglass_flag ? NFIRST_PASS_HOURGLASS : NFIRST_PASS;
-  if (width != first_pass_width || (hourglass_flag && !displacement)) nmax = 0;    // regrow
+  const int width = hourglass_on() ? NFIRST_PASS_HOURGLASS : NFIRST_PASS;
+  if (width != first_pass_width || (hourglass_on() && !displacement)) nmax = 0;    // regrow
   first_pass_width = width;
   hourglass_active = 0;
   // first-pass sums and the density rate back; forward the force terms, density, damage and
   // cut, and for the hourglass control the displacement gradient
   comm_reverse = first_pass_width + 1;
-  comm_forward = NTERMS + 3 + (hourglass_flag ? NGRADIENT : 0);
+  comm_forward = NTERMS + 3 + (hourglass_on() ? NGRADIENT : 0);
   crack_active = 0;
 
   check_atoms();
@@ -537,7 +535,7 @@ void PairSPHSolid::grow_atom_arrays()
     crack_field_step = -1;
     memory->create(scratch, nmax, first_pass_width, "pair:scratch");
     memory->create(volume, nmax, "pair:volume");
-    if (hourglass_flag) memory->create(displacement, nmax, 3, "pair:displacement");
+    if (hourglass_on()) memory->create(displacement, nmax, 3, "pair:displacement");
     if (crack_flag) {
       memory->create(crack_field, nmax, NCRACK_FIELD, "pair:crack_field");
       memory->create(crack_zone, nmax, "pair:crack_zone");
@@ -595,7 +593,7 @@ void PairSPHSolid::compute_velocity_gradient()
   const int newton_pair = force->newton_pair;
 
   for (int i = 0; i < nall; i++) volume[i] = rmass[i] / rho[i];
-  if (hourglass_flag) update_displacements();
+  if (hourglass_on()) update_displacements();
   // the cracks of the damage the step starts from: the last force pass saw that damage
   // and stress, and its crack field serves while the atoms and ghosts are the same ones
   // (the positions have moved by one step since, far less than a particle)
@@ -813,7 +811,7 @@ void PairSPHSolid::correct_gradients(int from, int to)
     for (int k = 0; k < 6; k++) row[MOMENT + k] = inverse[k];
     for (int k = 0; k < NGRADIENT; k++) raw[k] = row[GRADIENT + k];
     multiply_symmetric_right(raw, inverse, row + GRADIENT);
-    if (hourglass_flag) {
+    if (hourglass_on()) {
       invert_moment(row + SOIL_MOMENT, dimension, inverse);
       for (int k = 0; k < NGRADIENT; k++) raw[k] = row[DISPLACEMENT_GRADIENT + k];
       multiply_symmetric_right(raw, inverse, row + DISPLACEMENT_GRADIENT);
@@ -863,7 +861,7 @@ void PairSPHSolid::run_gradient_pass(int ifrom, int ito, double **rows, double *
   switch (key) {
 #define SPH_SOIL_GRADIENT_CASE(D, N, C) \
   case (D == 3) << 2 | N << 1 | C: \
-    if (hourglass_flag) { \
+    if (hourglass_on()) { \
       if (crack_active) gradient_pass<D, N, C, 1, 1>(ifrom, ito, rows, drho); \
       else gradient_pass<D, N, C, 0, 1>(ifrom, ito, rows, drho); \
     } else { \
@@ -975,30 +973,29 @@ void PairSPHSolid::gradient_pass(int ifrom, int ito, double **rows, double *drho
       if (CORRECT) {
         // (x_j - x_i) (x) grad_i W_ij = -gw del (x) del, symmetric and the same from j
         double *Mj = rows[j] + MOMENT;
+        // with the hourglass control the soil's own moment matrix too: the same pairs less
+        // those of the walls' virtual particles, which have no displacement of their own
+        double *Si = rows[i] + SOIL_MOMENT, *Sj = rows[j] + SOIL_MOMENT;
         for (int k = 0; k < NMOMENT; k++) {
           const double dd = -gw * del[mrow[k]] * del[mcol[k]];
           Mi[k] += volume_j * dd;
           if (NEWTON || j < nlocal) Mj[mslot[k]] += volume_ij * dd;
+          if (HOURGLASS) {
+            Si[mslot[k]] += volume_j * dd;
+            if (NEWTON || j < nlocal) Sj[mslot[k]] += volume_ij * dd;
+          }
         }
       }
       if (HOURGLASS) {
-        // the same sums of u and of the soil's pairs alone: the virtual particles of a wall
-        // have no displacement of their own
+        // the displacement gradient, summed as L is
         double *Gi = rows[i] + DISPLACEMENT_GRADIENT, *Gj = rows[j] + DISPLACEMENT_GRADIENT;
-        double *Si = rows[i] + SOIL_MOMENT, *Sj = rows[j] + SOIL_MOMENT;
-        const bool to_j = NEWTON || j < nlocal;
         for (int r = 0; r < DIM; r++) {
           const double du = u[j][r] - u[i][r];
           for (int c = 0; c < DIM; c++) {
             const double outer = du * g[c];
             Gi[3 * r + c] += volume_j * outer;
-            if (to_j) Gj[3 * r + c] += volume_ij * outer;
+            if (NEWTON || j < nlocal) Gj[3 * r + c] += volume_ij * outer;
           }
-        }
-        for (int k = 0; k < NMOMENT; k++) {
-          const double dd = -gw * del[mrow[k]] * del[mcol[k]];
-          Si[mslot[k]] += volume_j * dd;
-          if (to_j) Sj[mslot[k]] += volume_ij * dd;
         }
       }
     }
@@ -1067,7 +1064,7 @@ void PairSPHSolid::prepare_force_terms()
   // the cracks of the state just advanced, which the force pass sees
   crack_active = crack_flag && any_damage();
   // the hourglass control needs this step's displacement gradients
-  hourglass_active = hourglass_flag && scratch_holds == SCRATCH_FIRST_PASS;
+  hourglass_active = hourglass_on() && scratch_holds == SCRATCH_FIRST_PASS;
 
   scratch_holds = SCRATCH_FORCE_TERMS;
   force_term_loops();
@@ -1316,11 +1313,11 @@ void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_contex
         // the hourglass control's pair tension enters T as a negative pressure
         double hourglass_t = 0.0;
         if (HOURGLASS) {
-          const double stretch =
-              unresolved_stretch<DIM>(uf + 3 * i, uf + 3 * j, del, rsq + h_sq_eps,
-                                      terms_i + DISPLACEMENT_GRADIENT,
-                                      terms_j + DISPLACEMENT_GRADIENT);
-          hourglass_t = hourglass_tension(stretch, hourglass_modulus_i[type[j]], rho_i, rho[j]);
+          const double along =
+              unresolved_along<DIM>(uf + 3 * i, uf + 3 * j, del, terms_i + DISPLACEMENT_GRADIENT,
+                                    terms_j + DISPLACEMENT_GRADIENT);
+          hourglass_t = hourglass_tension(along, rsq + h_sq_eps, hourglass_modulus_i[type[j]],
+                                          rho_i, rho[j]);
         }
         if (STABILISED) fn = artificial_stress_factor(w * inv_w_spacing, exponent) - offset;
         double t[3][3];
@@ -1609,7 +1606,6 @@ void PairSPHSolid::read_restart_settings(FILE *fp)
   MPI_Bcast(&correction_flag, 1, MPI_INT, 0, world);
   MPI_Bcast(&stress_form, 1, MPI_INT, 0, world);
   MPI_Bcast(&hourglass_alpha, 1, MPI_DOUBLE, 0, world);
-  hourglass_flag = hourglass_alpha > 0.0;
 
   setup_kernel();
 }
@@ -1707,7 +1703,7 @@ double PairSPHSolid::memory_usage()
 {
   double bytes = Pair::memory_usage();
   bytes += (double) nmax * (first_pass_width + 1) * sizeof(double);
-  if (hourglass_flag) bytes += (double) nmax * 3 * sizeof(double);
+  if (hourglass_on()) bytes += (double) nmax * 3 * sizeof(double);
   if (crack_flag) bytes += (double) nmax * (NCRACK_FIELD + 2) * sizeof(double);
   return bytes;
 }

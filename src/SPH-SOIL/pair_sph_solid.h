@@ -84,8 +84,8 @@ class PairSPHSolid : public Pair {
   double h_over_dx;
   int viscosity_flag;
   double alpha, beta;              // Monaghan's artificial viscosity
-  int hourglass_flag;
-  double hourglass_alpha;          // stiffness of the hourglass control, in units of E
+  double hourglass_alpha;          // stiffness of the hourglass control, in units of E; 0: off
+  bool hourglass_on() const { return hourglass_alpha > 0.0; }
   int artificial_stress_flag;
   double stress_epsilon;           // Gray's eps
   int stress_exponent;             // Gray's n

@@ -39,10 +39,10 @@ namespace SPHSoil {
   // that the two particles' displacement gradients do not predict,
   //   e_ab = u_a - u_b - (G_a + G_b) x_ab / 2,   x_ab = x_a - x_b,  G[3 c + d] = du_c / dx_d,
   // vanishes for any linear displacement field (stretching, shrinkage, rigid motion); its
-  // stretch along the pair, e_ab . x_ab / r_ab^2, is returned.
+  // part along the pair, e_ab . x_ab, is returned.
   template <int DIM>
-  inline double unresolved_stretch(const double *u_a, const double *u_b, const double del[3],
-                                   double rsq, const double *gradient_a, const double *gradient_b)
+  inline double unresolved_along(const double *u_a, const double *u_b, const double del[3],
+                                 const double *gradient_a, const double *gradient_b)
   {
     double along = 0.0;
     for (int c = 0; c < DIM; c++) {
@@ -51,16 +51,16 @@ namespace SPHSoil {
         predicted += 0.5 * (gradient_a[3 * c + d] + gradient_b[3 * c + d]) * del[d];
       along += (u_a[c] - u_b[c] - predicted) * del[c];
     }
-    return along / rsq;
+    return along;
   }
 
-  // The pair tension that resists the unresolved stretch, as a term of T_ab (sph_momentum.h):
-  // alpha E s / (rho_a rho_b), a central pair force that keeps momentum and angular momentum
-  // and that a linear displacement field does not feel.
-  inline double hourglass_tension(double stretch, double alpha_modulus, double rho_a,
+  // The pair tension that resists the unresolved stretch s = e_ab . x_ab / r_ab^2, as a term of
+  // T_ab (sph_momentum.h): alpha E s / (rho_a rho_b), one division; a central pair force that
+  // keeps momentum and angular momentum and that a linear displacement field does not feel.
+  inline double hourglass_tension(double along, double rsq, double alpha_modulus, double rho_a,
                                   double rho_b)
   {
-    return alpha_modulus * stretch / (rho_a * rho_b);
+    return alpha_modulus * along / (rsq * rho_a * rho_b);
   }
 
   // Gray's R of a stress whose tensile (positive) part is given: -eps / rho_a^2 times it

@@ -126,12 +126,12 @@ TEST(HourglassControl, LinearFieldHasNoUnresolvedStretch)
     del[c] = xa[c] - xb[c];
     rsq += del[c] * del[c];
   }
-  EXPECT_NEAR(unresolved_stretch<3>(ua, ub, del, rsq, G, G), 0.0, 1e-15);
+  EXPECT_NEAR(unresolved_along<3>(ua, ub, del, G, G) / rsq, 0.0, 1e-15);
   // a pair stretched beyond the gradients' prediction by 1 % of its length
   for (int c = 0; c < 3; c++) ua[c] += 0.01 * del[c];
-  EXPECT_NEAR(unresolved_stretch<3>(ua, ub, del, rsq, G, G), 0.01, 1e-15);
-  EXPECT_NEAR(hourglass_tension(0.01, 0.1 * 4e6, 1330.0, 1300.0), 0.01 * 0.1 * 4e6 / (1330.0 * 1300.0),
-              1e-12);
+  EXPECT_NEAR(unresolved_along<3>(ua, ub, del, G, G) / rsq, 0.01, 1e-15);
+  EXPECT_NEAR(hourglass_tension(0.01 * rsq, rsq, 0.1 * 4e6, 1330.0, 1300.0),
+              0.01 * 0.1 * 4e6 / (1330.0 * 1300.0), 1e-12);
 }
 
 TEST(HourglassControl, AlternatingModeIsWhatTheGradientMisses)
@@ -160,10 +160,10 @@ TEST(HourglassControl, AlternatingModeIsWhatTheGradientMisses)
   EXPECT_NEAR(G[1], 0.0, 1e-18);
   const double gradient[9] = {G[0] / M[0], 0, 0, 0, 0, 0, 0, 0, 0};
   const double ua[3] = {a, 0.0, 0.0}, ub[3] = {-a, 0.0, 0.0}, del[3] = {-dp, 0.0, 0.0};
-  const double stretch = unresolved_stretch<2>(ua, ub, del, dp * dp, gradient, gradient);
-  EXPECT_NEAR(stretch, -2.0 * a / dp, 1e-12 * a / dp);
+  const double along = unresolved_along<2>(ua, ub, del, gradient, gradient);
+  EXPECT_NEAR(along / (dp * dp), -2.0 * a / dp, 1e-12 * a / dp);
   // the pair pushes a back: T < 0 along grad_a W = gw x_ab, with gw < 0 and x_ab along -x
-  const double T = hourglass_tension(stretch, 0.3 * 4e6, 1330.0, 1330.0);
+  const double T = hourglass_tension(along, dp * dp, 0.3 * 4e6, 1330.0, 1330.0);
   const double force_on_a = T * w.gradient_over_r(dp) * del[0];
   EXPECT_LT(force_on_a, 0.0);
 }
