@@ -24,6 +24,7 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "pair_sph_solid.h"
+#include "sph_control.h"
 #include "region.h"
 #include "sph_damage.h"
 #include "sph_input.h"
@@ -407,7 +408,9 @@ const double *FixSPHMoisture::shrinkage_increments()
       bool hold = false;
       if (kinetic_ratio > 0.0) {
         last_ratio = pair->kinetic_over_strain_energy(groupbit, 1.0 / kinetic_ratio);
-        hold = last_ratio > kinetic_ratio && holding_for < max_hold_updates;
+        // a drying update is whole: it is held, never scaled
+        hold = withheld_share(ControlLaw::HOLD, last_ratio, kinetic_ratio) > 0.0 &&
+            holding_for < max_hold_updates;
       }
       if (hold) {
         holding_for++;

@@ -8,8 +8,9 @@
 // sph/solid applies the increment after the Jaumann-Hooke update and before the damage
 // check; this fix keeps the ramp and its progress (thermo output, restart files).  With
 // 'control kinetic R' the ramp becomes a rate that holds while the group moves: loading goes
-// on only while its kinetic energy stays below R times its strain energy, so the shrinkage
-// grows while the layer is in equilibrium and waits while a crack runs.
+// on at the ramp's rate only while its kinetic energy stays below R times its strain energy,
+// so the shrinkage grows while the layer is in equilibrium and waits while a crack runs
+// (law hold), or slows to R over the ratio of its rate (law scale, sph_control.h).
 
 #include "fix_sph_shrink.h"
 
@@ -37,15 +38,15 @@ constexpr int NSTATE = 8;                         // restart values
 
 /* ----------------------------------------------------------------------
    fix ID group sph/shrink ramp steps N | ramp time T [strain eps] [rule paper|eigenstrain]
-       [control kinetic R [every N] [hold T]]
+       [control kinetic R [every N] [hold T] [law hold|scale]]
 ------------------------------------------------------------------------- */
 
 FixSPHShrink::FixSPHShrink(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), target_strain(DEFAULT_TARGET_STRAIN), ramp_by_time(0),
     ramp_length(0.0), rule(ShrinkageRule::PAPER), started(0), ramp_start(0.0),
     applied_strain(0.0), kinetic_ratio(0.0), check_every(DEFAULT_CHECK_EVERY), max_hold(-1.0),
-    holding(0), hold_start(0.0), last_ratio(0.0), steps_held(0.0), steps_loaded(0.0),
-    forced_resumes(0.0), increment_step(-1), step_increment(0.0), pair(nullptr)
+    law(ControlLaw::HOLD), withheld(0.0), hold_start(0.0), last_ratio(0.0), steps_held(0.0),
+    steps_loaded(0.0), forced_resumes(0.0), increment_step(-1), step_increment(0.0), pair(nullptr)
 {
   int iarg = 3;
   while (iarg < narg) {
@@ -97,6 +98,12 @@ FixSPHShrink::FixSPHShrink(LAMMPS *lmp, int narg, char **arg) :
           if (!(max_hold > 0.0) || !std::isfinite(max_hold))
             error->all(FLERR, "Fix sph/shrink: control hold {} must be > 0", arg[iarg + 1]);
           iarg += 2;
+        } else if (strcmp(arg[iarg], "law") == 0) {
+          if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/shrink control law", error);
+          if (!control_law_named(arg[iarg + 1], law))
+            error->all(FLERR, "Fix sph/shrink: control law {} must be 'hold' or 'scale'",
+                       arg[iarg + 1]);
+          iarg += 2;
         } else {
           break;
         }
@@ -141,16 +148,20 @@ void FixSPHShrink::init()
   if (max_hold < 0.0) max_hold = ramp_by_time ? ramp_length : ramp_length * update->dt;
 
   // what the target means for a free body: the paper's rule contracts it by (1 - 2 nu) eps_s
-  if (comm->me == 0)
-    for (int t = 1; t <= atom->ntypes; t++) {
-      if (!(moduli[t] > 0.0)) continue;
-      const double free = target_strain * moduli[t] / (3.0 * pair->material(t).bulk_modulus());
-      utils::logmesg(lmp, "Fix sph/shrink {}: rule {}, target eps_s {}: a free body of type {} "
-                     "contracts by {:.4g} ({:.3g} %){}\n", id,
-                     shrinkage_rule_name(rule), target_strain, t,
-                     free, 100.0 * free,
-                     rule == ShrinkageRule::PAPER ? " = (1 - 2 nu) eps_s" : "");
-    }
+  if (comm->me != 0) return;
+  for (int t = 1; t <= atom->ntypes; t++) {
+    if (!(moduli[t] > 0.0)) continue;
+    const double free = target_strain * moduli[t] / (3.0 * pair->material(t).bulk_modulus());
+    utils::logmesg(lmp, "Fix sph/shrink {}: rule {}, target eps_s {}: a free body of type {} "
+                   "contracts by {:.4g} ({:.3g} %){}\n", id,
+                   shrinkage_rule_name(rule), target_strain, t,
+                   free, 100.0 * free,
+                   rule == ShrinkageRule::PAPER ? " = (1 - 2 nu) eps_s" : "");
+  }
+  if (kinetic_ratio > 0.0)
+    utils::logmesg(lmp, "Fix sph/shrink {}: control kinetic {} every {} steps, law {}, holds of "
+                   "at most {:.6g} time units\n", id, kinetic_ratio, check_every,
+                   control_law_name(law), max_hold);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -181,7 +192,7 @@ double FixSPHShrink::elapsed() const
 
 /* ----------------------------------------------------------------------
    the step's increment, computed once whoever asks first: without control
-   along the ramp, with control at the ramp's rate while not holding
+   along the ramp, with control at the share of the ramp's rate not withheld
 ------------------------------------------------------------------------- */
 
 double FixSPHShrink::increment()
@@ -192,10 +203,10 @@ double FixSPHShrink::increment()
   if (kinetic_ratio > 0.0) {
     const double rate = target_strain / ramp_length;    // per step or per time unit
     const double step = ramp_by_time ? rate * update->dt : rate;
-    target = holding ? applied_strain : MIN(target_strain, applied_strain + step);
+    target = MIN(target_strain, applied_strain + (1.0 - withheld) * step);
     if (applied_strain < target_strain) {
-      if (holding) steps_held += 1.0;
-      else steps_loaded += 1.0;
+      steps_held += withheld;
+      steps_loaded += 1.0 - withheld;
     }
   } else {
     const double progress = MIN(1.0, MAX(0.0, elapsed() / ramp_length));
@@ -217,22 +228,25 @@ double FixSPHShrink::energy_ratio()
 }
 
 /* ----------------------------------------------------------------------
-   hold while the group moves, for at most max_hold in a row
+   withhold (part of) the rate while the group moves, for at most max_hold
+   in a row
 ------------------------------------------------------------------------- */
 
 void FixSPHShrink::end_of_step()
 {
   last_ratio = energy_ratio();
-  const bool moving = last_ratio > kinetic_ratio;
-  if (moving && !holding) {
-    holding = 1;
+  const double share = withheld_share(law, last_ratio, kinetic_ratio);
+  if (share == 0.0) {
+    withheld = 0.0;
+  } else if (withheld == 0.0) {
+    withheld = share;
     hold_start = now();
-  } else if (!moving) {
-    holding = 0;
   } else if (now() - hold_start > max_hold) {
     // a layer that never comes to rest (loose pieces moving) must not stop the drying
-    holding = 0;
+    withheld = 0.0;
     forced_resumes += 1.0;
+  } else {
+    withheld = share;
   }
 }
 
@@ -245,7 +259,8 @@ double FixSPHShrink::compute_scalar()
 
 /* ----------------------------------------------------------------------
    1: shrinkage applied, 2: kinetic over strain energy at the last check,
-   3: share of the loading steps held, 4: holds cut short by the hold limit
+   3: share of the loading rate withheld (of the steps held, under law hold),
+   4: holds cut short by the hold limit
 ------------------------------------------------------------------------- */
 
 double FixSPHShrink::compute_vector(int n)
@@ -264,7 +279,7 @@ double FixSPHShrink::compute_vector(int n)
 void FixSPHShrink::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  const double state[NSTATE] = {(double) started, ramp_start, applied_strain, (double) holding,
+  const double state[NSTATE] = {(double) started, ramp_start, applied_strain, withheld,
                                 hold_start, steps_held, steps_loaded, forced_resumes};
   const int size = sizeof(state);
   fwrite(&size, sizeof(int), 1, fp);
@@ -279,7 +294,7 @@ void FixSPHShrink::restart(char *buf)
   started = static_cast<int>(state[0]);
   ramp_start = state[1];
   applied_strain = state[2];
-  holding = static_cast<int>(state[3]);
+  withheld = state[3];    // 0 or 1 in files written before the scaled law
   hold_start = state[4];
   steps_held = state[5];
   steps_loaded = state[6];

@@ -13,6 +13,7 @@ FixStyle(sph/shrink,FixSPHShrink);
 #define LMP_FIX_SPH_SHRINK_H
 
 #include "fix.h"
+#include "sph_control.h"
 #include "sph_elastic.h"
 
 #include <vector>
@@ -46,12 +47,14 @@ class FixSPHShrink : public Fix {
   double applied_strain;      // shrinkage applied so far
   std::vector<double> moduli;
 
-  // quasi-static control: the shrinkage holds while the group's kinetic energy exceeds
-  // kinetic_ratio times its strain energy, for at most max_hold time units in a row
+  // quasi-static control: the shrinkage holds (law hold) or slows (law scale) while the
+  // group's kinetic energy exceeds kinetic_ratio times its strain energy, for at most
+  // max_hold time units in a row
   double kinetic_ratio;       // 0: no control, the plain ramp
   int check_every;
   double max_hold;
-  int holding;
+  SPHSoil::ControlLaw law;
+  double withheld;            // share of the ramp's rate withheld until the next check
   double hold_start;          // time at which the present hold began
   double last_ratio;          // kinetic over strain energy at the last check
   double steps_held, steps_loaded, forced_resumes;

@@ -101,6 +101,12 @@ CASES = {
                             r"rule moisture must be 'paper' or 'eigenstrain'"),
     "shrink unknown keyword": (dict(extra="fix dry all sph/shrink ramp steps 10 rate 2"),
                                r"Fix sph/shrink: unknown keyword rate"),
+    "shrink control law unknown": (dict(extra="fix dry all sph/shrink ramp steps 10 control kinetic "
+                                              "0.01 law slow"),
+                                   r"Fix sph/shrink: control law slow must be 'hold' or 'scale'"),
+    "shrink control law missing": (dict(extra="fix dry all sph/shrink ramp steps 10 control kinetic "
+                                              "0.01 law"),
+                                   r"Illegal fix sph/shrink control law command: missing argument"),
     "shrink without fix sph/solid": (dict(fix_style="nve", extra="fix dry all sph/shrink ramp steps 10"),
                                      r"(requires fix sph/solid|a run needs fix sph/solid)"),
     # fix sph/damage

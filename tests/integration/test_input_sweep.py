@@ -215,7 +215,8 @@ STYLES = {
                 ("control", Keyword("control")), ("kinetic", Word("control", "kinetic")),
                 ("0.01", Real("control kinetic ratio", 0.0, 1.0, True, False)),
                 ("every", Keyword("every")), ("5", Integer("control every", lo=1, lo_open=False)),
-                ("hold", Keyword("hold")), ("1e-6", Real("control hold", lo=0.0))]),
+                ("hold", Keyword("hold")), ("1e-6", Real("control hold", lo=0.0)),
+                ("law", Keyword("law")), ("scale", Word("control law", "hold", "scale"))]),
     "fix sph/shrink time": dict(
         style="sph/shrink", before=PAIR + INTEGRATE, after=RUN,
         tokens=[("fix", Fixed("command")), ("dry", Fixed("ID")), ("all", Fixed("group")),

@@ -12,26 +12,28 @@ from sphsoil.lammps_output import dump_frames
 MOULD_2D = (EXAMPLES / "desiccation" / "in.desiccation2d").read_text().split("# the drying:")[0]
 HALF = 1200    # steps: damage starts near step 700 in this loading
 
-# the control as the second half below gives it (the example's default may change)
-SETTINGS = {"h": 0.004, "ramp": 0.004, "settle": 0.001, "strain": 0.004, "control": 0.01,
-            "images": "no", "dumps": "no"}
+# the control's law and ratio are the test's parameters, given to both halves (the example's
+# default may change)
+SETTINGS = {"h": 0.004, "ramp": 0.004, "settle": 0.001, "strain": 0.004, "images": "no",
+            "dumps": "no"}
 STATE = ("dump final soil custom 1 final.dump id x y vx vy c_props[*] c_more[*]\n"
          "dump_modify final sort id format float %.17g\n")
 MORE = "compute more soil property/atom rho sxy syz sxz\n"
 
 
-def continued_in_one_process(lmp_run, tau):
+def continued_in_one_process(lmp_run, tau, law, ratio):
     """The reference: two run commands in one process, the second with the same setup a
     restart gets (re-neighbouring, re-sorting, forces recomputed)."""
     text = MOULD_2D + f"run             {HALF}\n" + MORE + STATE + f"run             {HALF}\n"
-    lmp_run.script(text, name="in.reference", variables={**SETTINGS, "tau": tau},
-                   log="log.reference")
+    settings = {**SETTINGS, "tau": tau, "law": law, "control": ratio}
+    lmp_run.script(text, name="in.reference", variables=settings, log="log.reference")
     return last_state(lmp_run.workdir / "final.dump"), shrinkage(lmp_run.workdir / "log.reference")
 
 
-def restarted(lmp_run, tau):
+def restarted(lmp_run, tau, law, ratio):
     first = MOULD_2D + f"run             {HALF}\nwrite_restart   half.restart\n"
-    lmp_run.script(first, name="in.first", variables={**SETTINGS, "tau": tau}, log="log.first")
+    settings = {**SETTINGS, "tau": tau, "law": law, "control": ratio}
+    lmp_run.script(first, name="in.first", variables=settings, log="log.first")
     # the second half: geometry, atoms, pair style and the fixes' state come from the file;
     # the fixes are given again under their IDs, which hands them their saved state
     dx = 0.5e-3
@@ -43,7 +45,7 @@ def restarted(lmp_run, tau):
              "fix integrate soil sph/solid",
              "fix base base sph/wall ylo 0.0" + (f" shear_strength {tau}" if tau else ""),
              "fix dry soil sph/shrink ramp time ${ramp} strain ${strain} rule ${rule} "
-             "control kinetic 0.01",
+             f"control kinetic {ratio} law {law}",
              "fix damage soil sph/damage energy * 0.02",
              "fix weight soil gravity 9.81 vector 0 -1 0",
              f"fix damp soil viscous $(1330*{dx!r}^2/0.02)",
@@ -65,11 +67,13 @@ def shrinkage(log):
     return thermo_runs(log)[-1]["f_dry"][-1]
 
 
-# tau: the base bonded, or an interface that slips, whose anchors the restart file holds
-@pytest.mark.parametrize("tau", [0, 500])
-def test_restart_continues_bitwise(lmp_run, tau):
-    reference, reference_shrinkage = continued_in_one_process(lmp_run, tau)
-    continued, continued_shrinkage = restarted(lmp_run, tau)
+# tau: the base bonded, or an interface that slips, whose anchors the restart file holds;
+# law and ratio: the control's; under scale at 0.001 the half-way check withholds 0.6 of the
+# rate, a share the file holds
+@pytest.mark.parametrize("tau, law, ratio", [(0, "hold", 0.01), (500, "scale", 0.001)])
+def test_restart_continues_bitwise(lmp_run, tau, law, ratio):
+    reference, reference_shrinkage = continued_in_one_process(lmp_run, tau, law, ratio)
+    continued, continued_shrinkage = restarted(lmp_run, tau, law, ratio)
     assert reference["c_props[1]"].sum() > 0, "the run should have damaged particles"
     assert continued_shrinkage == reference_shrinkage
     for column in reference:

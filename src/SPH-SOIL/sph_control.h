@@ -1,0 +1,47 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SPH-SOIL package for LAMMPS: SPH solid mechanics with tensile damage.
+   This software is distributed under the GNU General Public License v2.
+------------------------------------------------------------------------- */
+
+// The quasi-static control of a load: how much of the loading rate to withhold, given the
+// kinetic over strain energy of the loaded body and the ratio above which it counts as
+// moving.  Under the law 'hold' a moving body gets no load at all (load/hold); under
+// 'scale' the rate is cut by the ratio's excess, to limit / ratio of its full value, so the
+// load keeps growing, ever more slowly, while the body settles, and a fine spacing, whose
+// ringing decays over many more steps, is not loaded in bursts from rest.
+
+#ifndef LMP_SPH_SOIL_CONTROL_H
+#define LMP_SPH_SOIL_CONTROL_H
+
+#include <cstring>
+
+namespace LAMMPS_NS {
+namespace SPHSoil {
+
+  enum class ControlLaw { HOLD, SCALE };
+
+  inline bool control_law_named(const char *name, ControlLaw &law)
+  {
+    if (std::strcmp(name, "hold") == 0) law = ControlLaw::HOLD;
+    else if (std::strcmp(name, "scale") == 0) law = ControlLaw::SCALE;
+    else return false;
+    return true;
+  }
+
+  inline const char *control_law_name(ControlLaw law)
+  {
+    return law == ControlLaw::HOLD ? "hold" : "scale";
+  }
+
+  // share of the loading rate withheld, in [0, 1]: 0 at or below the limit
+  inline double withheld_share(ControlLaw law, double ratio, double limit)
+  {
+    if (!(ratio > limit)) return 0.0;
+    if (law == ControlLaw::HOLD) return 1.0;
+    return 1.0 - limit / ratio;
+  }
+
+}    // namespace SPHSoil
+}    // namespace LAMMPS_NS
+
+#endif

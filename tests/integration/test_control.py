@@ -1,0 +1,111 @@
+"""The quasi-static control of fix sph/shrink: what each law withholds of the ramp's rate, and
+the coarse 2D mould cracked alike under load/hold and under the scaled rate."""
+
+import numpy as np
+import pytest
+
+from sphsoil.lammps_output import thermo_runs
+from test_desiccation import MOULD_2D
+
+RATIO, EVERY, RAMP_STEPS, STRAIN = 0.01, 5, 2000, 1.0e-3
+RAMP_STEP = STRAIN / RAMP_STEPS
+
+# a 2D strip on a no-slip base, periodic along x, let go under gravity: it rings, and the
+# control sees kinetic over strain energy well above its ratio and then below it
+STRIP = f"""
+units           si
+dimension       2
+atom_style      sph/solid
+atom_modify     map array
+comm_modify     vel yes
+boundary        p s p
+variable        dx equal 0.5e-3
+lattice         sq ${{dx}} origin 0.5 0.5 0
+region          box block 0 $(8*v_dx) $(-3*v_dx) $(8*v_dx) -0.5 0.5 units box
+create_box      2 box
+region          soil block EDGE EDGE 0.0 $(8*v_dx) EDGE EDGE units box
+region          base block EDGE EDGE EDGE 0.0 EDGE EDGE units box
+create_atoms    1 region soil
+create_atoms    2 region base
+group           soil type 1
+group           base type 2
+set             group all mass $(1330*v_dx^2)
+set             group all sph/rho 1330
+pair_style      sph/solid ${{dx}}
+neighbor        $(0.3*v_dx) bin
+neigh_modify    every 1 delay 0 check yes
+pair_coeff      * * file mining_waste.sphsoil mining_waste
+neigh_modify    exclude group base base
+fix             integrate soil sph/solid
+fix             base base sph/wall ylo 0.0
+fix             weight soil gravity 9.81 vector 0 -1 0
+fix             dry soil sph/shrink ramp steps {RAMP_STEPS} strain {STRAIN} &
+                control kinetic {RATIO} every {EVERY} law @LAW@
+timestep        $(0.9*f_integrate)
+thermo_style    custom step f_dry f_dry[2] f_dry[3]
+thermo_modify   format float %.17g
+thermo          {EVERY}
+run             600
+"""
+
+
+def strip_run(lmp_run, law):
+    lmp_run.script(STRIP.replace("@LAW@", law), name=f"in.{law}", log=f"log.{law}")
+    return thermo_runs(lmp_run.workdir / f"log.{law}")[0]
+
+
+@pytest.mark.parametrize("law", ["hold", "scale"])
+def test_each_law_withholds_what_it_says(lmp_run, law):
+    """Between two checks the shrinkage grows by EVERY ramp steps times the share the last
+    check left: all or nothing under hold, min(1, R / ratio) under scale; and the reported
+    share withheld is what the ramp's rate would have given minus what was applied."""
+    thermo = strip_run(lmp_run, law)
+    applied, ratio, withheld = thermo["f_dry"], thermo["f_dry[2]"], thermo["f_dry[3]"]
+    left = np.minimum(1.0, RATIO / ratio[1:-1])
+    if law == "hold":
+        left = np.where(ratio[1:-1] > RATIO, 0.0, 1.0)
+    # the run's first interval loads at the full rate: nothing was checked before it
+    expected = EVERY * RAMP_STEP * np.concatenate(([1.0], left))
+    grown = np.diff(applied)
+    print(f"law {law}: ratio from {ratio.min():.2e} to {ratio.max():.2e}, "
+          f"{np.sum(left < 1.0)} of {left.size} intervals slowed, applied {applied[-1]:.3e}")
+    # the strip must test both branches of the law
+    assert np.any(ratio[1:-1] > RATIO) and np.any(ratio[1:-1] < RATIO)
+    np.testing.assert_allclose(grown, expected, rtol=1e-9, atol=1e-20)
+    steps = thermo["Step"][1:]
+    np.testing.assert_allclose(withheld[1:], 1.0 - applied[1:] / (steps * RAMP_STEP), rtol=1e-9,
+                               atol=1e-12)
+
+
+def mould(lmp_run, law):
+    folder = lmp_run.workdir / law
+    folder.mkdir()
+    lmp_run(MOULD_2D, variables={"h": 0.008, "dx": 1e-3, "tau": 1000, "control": 0.0005,
+                                 "law": law, "images": "no", "out": folder},
+            log=f"{folder}/log.lammps")
+    # time shrinkage cracks spacing cracked uplift through mean_gap spread debonded KE/SE
+    return np.loadtxt(folder / "cracks.dat")
+
+
+def test_scaled_rate_cracks_the_mould_as_load_hold_does(lmp_run):
+    """The 1000 Pa mould (h = 8 mm, dx = 1 mm) under the ratio that converges it: the scaled
+    rate gives the count of load/hold within 1 and its mean gap within 10 %, cracks one after
+    another, stays near equilibrium once cracked, and dries in less simulated time, since it
+    loads while the layer settles."""
+    series = {law: mould(lmp_run, law) for law in ("hold", "scale")}
+    for law, d in series.items():
+        first = np.argmax(d[:, 4] > 0)
+        done = np.argmax(d[:, 1] >= 0.05 * (1.0 - 1e-9))
+        print(f"law {law}: {d[-1, 2]:.0f} cracks ({d[-1, 6]:.0f} through), mean gap "
+              f"{1e3 * d[-1, 7]:.2f} mm, dried at t = {d[done, 0]:.4f} s, largest kinetic/strain "
+              f"energy after the first crack {d[first:, 10].max():.2e}, "
+              f"counts {sorted(set(d[:, 2].astype(int)))}")
+        assert d[-1, 1] == pytest.approx(0.05)
+        assert d[first:, 10].max() < 0.01
+        assert len(set(d[:, 2].astype(int))) >= 3
+    hold, scale = series["hold"], series["scale"]
+    assert hold[-1, 2] >= 3
+    assert abs(hold[-1, 2] - scale[-1, 2]) <= 1
+    assert scale[-1, 7] == pytest.approx(hold[-1, 7], rel=0.10)
+    dried = {law: d[np.argmax(d[:, 1] >= 0.05 * (1.0 - 1e-9)), 0] for law, d in series.items()}
+    assert dried["scale"] < dried["hold"]
