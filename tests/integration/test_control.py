@@ -62,16 +62,18 @@ def test_each_law_withholds_what_it_says(lmp_run, law):
     share withheld is what the ramp's rate would have given minus what was applied."""
     thermo = strip_run(lmp_run, law)
     applied, ratio, withheld = thermo["f_dry"], thermo["f_dry[2]"], thermo["f_dry[3]"]
-    left = np.minimum(1.0, RATIO / ratio[1:-1])
+    checked = ratio[1:-1]    # the checks that set the rate of the intervals after them
     if law == "hold":
-        left = np.where(ratio[1:-1] > RATIO, 0.0, 1.0)
+        left = np.where(checked > RATIO, 0.0, 1.0)
+    else:
+        left = np.minimum(1.0, RATIO / checked)
     # the run's first interval loads at the full rate: nothing was checked before it
     expected = EVERY * RAMP_STEP * np.concatenate(([1.0], left))
     grown = np.diff(applied)
     print(f"law {law}: ratio from {ratio.min():.2e} to {ratio.max():.2e}, "
           f"{np.sum(left < 1.0)} of {left.size} intervals slowed, applied {applied[-1]:.3e}")
     # the strip must test both branches of the law
-    assert np.any(ratio[1:-1] > RATIO) and np.any(ratio[1:-1] < RATIO)
+    assert np.any(checked > RATIO) and np.any(checked < RATIO)
     np.testing.assert_allclose(grown, expected, rtol=1e-9, atol=1e-20)
     steps = thermo["Step"][1:]
     np.testing.assert_allclose(withheld[1:], 1.0 - applied[1:] / (steps * RAMP_STEP), rtol=1e-9,
