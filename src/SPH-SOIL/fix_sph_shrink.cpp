@@ -10,7 +10,10 @@
 // 'control kinetic R' the ramp becomes a rate that holds while the group moves: loading goes
 // on at the ramp's rate only while its kinetic energy stays below R times its strain energy,
 // so the shrinkage grows while the layer is in equilibrium and waits while a crack runs
-// (law hold), or slows to R over the ratio of its rate (law scale, sph_control.h).
+// (law hold), or slows to R over the ratio of its rate (law scale, sph_control.h).  With
+// 'steady M' the kinetic energy counted is that of the motion departing from each atom's
+// running mean velocity over M: a layer that slips on its base at the rate its shrinkage
+// drives is in equilibrium, though it moves.
 
 #include "fix_sph_shrink.h"
 
@@ -18,6 +21,7 @@
 #include "comm.h"
 #include "error.h"
 #include "force.h"
+#include "memory.h"
 #include "modify.h"
 #include "pair_sph_solid.h"
 #include "update.h"
@@ -38,7 +42,7 @@ constexpr int NSTATE = 8;                         // restart values
 
 /* ----------------------------------------------------------------------
    fix ID group sph/shrink ramp steps N | ramp time T [strain eps] [rule paper|eigenstrain]
-       [control kinetic R [every N] [hold T] [law hold|scale]]
+       [control kinetic R [every N] [hold T] [law hold|scale] [steady M]]
 ------------------------------------------------------------------------- */
 
 FixSPHShrink::FixSPHShrink(LAMMPS *lmp, int narg, char **arg) :
@@ -46,7 +50,8 @@ FixSPHShrink::FixSPHShrink(LAMMPS *lmp, int narg, char **arg) :
     ramp_length(0.0), rule(ShrinkageRule::PAPER), started(0), ramp_start(0.0),
     applied_strain(0.0), kinetic_ratio(0.0), check_every(DEFAULT_CHECK_EVERY), max_hold(-1.0),
     law(ControlLaw::HOLD), withheld(0.0), hold_start(0.0), last_ratio(0.0), steps_held(0.0),
-    steps_loaded(0.0), forced_resumes(0.0), increment_step(-1), step_increment(0.0), pair(nullptr)
+    steps_loaded(0.0), forced_resumes(0.0), steady_memory(0.0), mean_velocity(nullptr),
+    increment_step(-1), step_increment(0.0), pair(nullptr)
 {
   int iarg = 3;
   while (iarg < narg) {
@@ -104,6 +109,13 @@ FixSPHShrink::FixSPHShrink(LAMMPS *lmp, int narg, char **arg) :
             error->all(FLERR, "Fix sph/shrink: control law {} must be 'hold' or 'scale'",
                        arg[iarg + 1]);
           iarg += 2;
+        } else if (strcmp(arg[iarg], "steady") == 0) {
+          if (iarg + 2 > narg)
+            utils::missing_cmd_args(FLERR, "fix sph/shrink control steady", error);
+          steady_memory = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+          if (!(steady_memory > 0.0) || !std::isfinite(steady_memory))
+            error->all(FLERR, "Fix sph/shrink: control steady {} must be > 0", arg[iarg + 1]);
+          iarg += 2;
         } else {
           break;
         }
@@ -123,6 +135,28 @@ FixSPHShrink::FixSPHShrink(LAMMPS *lmp, int narg, char **arg) :
   extscalar = 0;
   extvector = 0;
   if (kinetic_ratio > 0.0) nevery = check_every;
+
+  if (steady_memory > 0.0) {
+    // the mean velocities move with the atoms and go into restart files
+    restart_peratom = 1;
+    create_attribute = 1;
+    FixSPHShrink::grow_arrays(atom->nmax);
+    atom->add_callback(Atom::GROW);
+    atom->add_callback(Atom::RESTART);
+    // read_restart's atoms start from their velocity, unless the file holds their means
+    for (int i = 0; i < atom->nlocal; i++) FixSPHShrink::set_arrays(i);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixSPHShrink::~FixSPHShrink()
+{
+  if (mean_velocity) {
+    atom->delete_callback(id, Atom::GROW);
+    atom->delete_callback(id, Atom::RESTART);
+    memory->destroy(mean_velocity);
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -162,6 +196,15 @@ void FixSPHShrink::init()
     utils::logmesg(lmp, "Fix sph/shrink {}: control kinetic {} every {} steps, law {}, holds of "
                    "at most {:.6g} time units\n", id, kinetic_ratio, check_every,
                    control_law_name(law), max_hold);
+  if (steady_memory > 0.0) {
+    utils::logmesg(lmp, "Fix sph/shrink {}: kinetic energy of the departure from each atom's "
+                   "mean velocity over {:.6g} time units (steady motion is not counted)\n", id,
+                   steady_memory);
+    if (steady_memory < check_every * update->dt)
+      error->warning(FLERR, "Fix sph/shrink: control steady {} is shorter than the {} steps "
+                     "between checks: the measure is the velocity's change between checks",
+                     steady_memory, check_every);
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -171,6 +214,7 @@ void FixSPHShrink::setup(int /*vflag*/)
   if (!started) {
     started = 1;
     ramp_start = ramp_by_time ? now() : (double) update->ntimestep;
+    start_mean_velocity();
   }
   if (kinetic_ratio > 0.0) last_ratio = energy_ratio();
 }
@@ -224,7 +268,29 @@ double FixSPHShrink::increment()
 
 double FixSPHShrink::energy_ratio()
 {
-  return pair->kinetic_over_strain_energy(groupbit, 1.0 / kinetic_ratio);
+  return pair->kinetic_over_strain_energy(groupbit, 1.0 / kinetic_ratio, mean_velocity);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHShrink::start_mean_velocity()
+{
+  if (mean_velocity)
+    for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
+}
+
+/* ----------------------------------------------------------------------
+   the running mean takes in the velocity of a check after it was measured, so that
+   the departure is from the motion before it
+------------------------------------------------------------------------- */
+
+void FixSPHShrink::update_mean_velocity()
+{
+  if (!mean_velocity) return;
+  const double weight = running_mean_weight(check_every * update->dt, steady_memory);
+  double **v = atom->v;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int k = 0; k < 3; k++) mean_velocity[i][k] += weight * (v[i][k] - mean_velocity[i][k]);
 }
 
 /* ----------------------------------------------------------------------
@@ -235,6 +301,7 @@ double FixSPHShrink::energy_ratio()
 void FixSPHShrink::end_of_step()
 {
   last_ratio = energy_ratio();
+  update_mean_velocity();
   const double share = withheld_share(law, last_ratio, kinetic_ratio);
   if (share == 0.0) {
     withheld = 0.0;
@@ -299,4 +366,85 @@ void FixSPHShrink::restart(char *buf)
   steps_held = state[5];
   steps_loaded = state[6];
   forced_resumes = state[7];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHShrink::grow_arrays(int nmax)
+{
+  memory->grow(mean_velocity, nmax, 3, "sph/shrink:mean_velocity");
+}
+
+/* ----------------------------------------------------------------------
+   an atom created during the run starts from its own velocity: steady so far
+------------------------------------------------------------------------- */
+
+void FixSPHShrink::set_arrays(int i)
+{
+  for (int k = 0; k < 3; k++) mean_velocity[i][k] = atom->v[i][k];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHShrink::copy_arrays(int i, int j, int /*delflag*/)
+{
+  for (int k = 0; k < 3; k++) mean_velocity[j][k] = mean_velocity[i][k];
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSPHShrink::pack_exchange(int i, double *buf)
+{
+  for (int k = 0; k < 3; k++) buf[k] = mean_velocity[i][k];
+  return 3;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSPHShrink::unpack_exchange(int nlocal, double *buf)
+{
+  for (int k = 0; k < 3; k++) mean_velocity[nlocal][k] = buf[k];
+  return 3;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSPHShrink::pack_restart(int i, double *buf)
+{
+  // buf[0] is the count, the way every fix's per-atom restart data is laid out
+  buf[0] = 4;
+  for (int k = 0; k < 3; k++) buf[1 + k] = mean_velocity[i][k];
+  return 4;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHShrink::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  for (int k = 0; k < 3; k++) mean_velocity[nlocal][k] = extra[nlocal][m++];
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSPHShrink::maxsize_restart()
+{
+  return 4;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSPHShrink::size_restart(int /*nlocal*/)
+{
+  return 4;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixSPHShrink::memory_usage()
+{
+  return mean_velocity ? 3.0 * atom->nmax * sizeof(double) : 0.0;
 }

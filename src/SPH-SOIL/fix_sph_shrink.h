@@ -23,6 +23,7 @@ namespace LAMMPS_NS {
 class FixSPHShrink : public Fix {
  public:
   FixSPHShrink(class LAMMPS *, int, char **);
+  ~FixSPHShrink() override;
 
   int setmask() override;
   void init() override;
@@ -32,6 +33,18 @@ class FixSPHShrink : public Fix {
   double compute_vector(int) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
+
+  // the running mean velocity of the 'steady' measure: per-atom state
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+  double memory_usage() override;
 
   // the shrinkage increment of the current step, the same for every caller (fix sph/solid)
   double increment();
@@ -58,6 +71,10 @@ class FixSPHShrink : public Fix {
   double hold_start;          // time at which the present hold began
   double last_ratio;          // kinetic over strain energy at the last check
   double steps_held, steps_loaded, forced_resumes;
+  // 'steady M': the kinetic energy is that of each atom's departure from its running mean
+  // velocity over M time units, sampled at the checks (0: of the whole velocity)
+  double steady_memory;
+  double **mean_velocity;
   bigint increment_step;      // step whose increment was last handed out
   double step_increment;
   class PairSPHSolid *pair;
@@ -65,6 +82,8 @@ class FixSPHShrink : public Fix {
   double elapsed() const;
   double now() const;
   double energy_ratio();
+  void start_mean_velocity();
+  void update_mean_velocity();
 };
 
 }    // namespace LAMMPS_NS

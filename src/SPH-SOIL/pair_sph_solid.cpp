@@ -1212,7 +1212,8 @@ double PairSPHSolid::strain_energy(int i) const
 
 /* ---------------------------------------------------------------------- */
 
-double PairSPHSolid::kinetic_over_strain_energy(int groupbit, double moving) const
+double PairSPHSolid::kinetic_over_strain_energy(int groupbit, double moving,
+                                                const double *const *reference) const
 {
   double **v = atom->v;
   const double *rmass = atom->rmass;
@@ -1220,7 +1221,12 @@ double PairSPHSolid::kinetic_over_strain_energy(int groupbit, double moving) con
   double local[2] = {0.0, 0.0}, all[2];
   for (int i = 0; i < atom->nlocal; i++)
     if (mask[i] & groupbit) {
-      local[0] += 0.5 * rmass[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+      double speed_sq = 0.0;
+      for (int k = 0; k < 3; k++) {
+        const double u = reference ? v[i][k] - reference[i][k] : v[i][k];
+        speed_sq += u * u;
+      }
+      local[0] += 0.5 * rmass[i] * speed_sq;
       local[1] += strain_energy(i);
     }
   MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_SUM, world);

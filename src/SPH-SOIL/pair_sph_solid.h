@@ -71,8 +71,10 @@ class PairSPHSolid : public Pair {
   double max_sound_speed() const;
   double strain_energy(int i) const;    // of local atom i, what it gives back unloading
   // kinetic over strain energy of a group (all ranks), the measure of how quasi-static a run
-  // is; a group that moves with no strain energy counts as 'moving' (returned)
-  double kinetic_over_strain_energy(int groupbit, double moving) const;
+  // is; a group that moves with no strain energy counts as 'moving' (returned); with a
+  // reference velocity per local atom, the kinetic energy of the departure from it
+  double kinetic_over_strain_energy(int groupbit, double moving,
+                                    const double *const *reference = nullptr) const;
   // share of the pair (i, j) that the crack it crosses leaves (1: it crosses none), without
   // the cuts of its two particles; symmetric; valid between the gradient pass of a step and
   // its force pass

@@ -41,6 +41,15 @@ namespace SPHSoil {
     return 1.0 - limit / ratio;
   }
 
+  // weight of the latest sample in a running mean over 'memory' time units sampled every
+  // 'interval': the mean of the velocity that the control's 'steady' measure subtracts, so
+  // that a motion steady over that memory (a layer slipping at the rate its shrinkage drives)
+  // is not counted as moving; 1 (the sample itself) where the memory is shorter
+  inline double running_mean_weight(double interval, double memory)
+  {
+    return interval < memory ? interval / memory : 1.0;
+  }
+
 }    // namespace SPHSoil
 }    // namespace LAMMPS_NS
 

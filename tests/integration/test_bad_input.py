@@ -107,6 +107,9 @@ CASES = {
     "shrink control law missing": (dict(extra="fix dry all sph/shrink ramp steps 10 control kinetic "
                                               "0.01 law"),
                                    r"Illegal fix sph/shrink control law command: missing argument"),
+    "shrink control steady negative": (dict(extra="fix dry all sph/shrink ramp steps 10 control "
+                                                  "kinetic 0.01 steady -1e-3"),
+                                       r"Fix sph/shrink: control steady -1e-3 must be > 0"),
     "shrink without fix sph/solid": (dict(fix_style="nve", extra="fix dry all sph/shrink ramp steps 10"),
                                      r"(requires fix sph/solid|a run needs fix sph/solid)"),
     # fix sph/damage

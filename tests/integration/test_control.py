@@ -1,6 +1,7 @@
 """The quasi-static control of fix sph/shrink: what each law withholds of the ramp's rate, the
 coarse 2D mould cracked alike under load/hold and under the scaled rate, and, with the
-hourglass control, under two ramps."""
+hourglass control, under two ramps; the steady measure, blind to a drift and not to
+ringing."""
 
 import numpy as np
 import pytest
@@ -127,3 +128,87 @@ def test_held_mode_and_scaled_rate_crack_alike_under_two_ramps(lmp_run):
     fast, slow = series[0.05][-1], series[0.2][-1]
     assert fast[2] >= 1 and abs(fast[2] - slow[2]) <= 1
     assert slow[3] == pytest.approx(fast[3], rel=0.10)
+
+
+# a free 2D block, no base, no gravity, no damping: it shrinks and rings alike whether it
+# drifts or not, since every force of pair sph/solid depends on relative positions and
+# velocities only
+DRIFT_RATIO, DRIFT_EVERY = 0.01, 5
+DRIFTING_BLOCK = f"""
+units           si
+dimension       2
+atom_style      sph/solid
+atom_modify     map array
+comm_modify     vel yes
+boundary        s s p
+variable        dx equal 0.5e-3
+lattice         sq ${{dx}} origin 0.5 0.5 0
+region          box block 0 $(10*v_dx) 0 $(10*v_dx) -0.5 0.5 units box
+create_box      1 box
+create_atoms    1 box
+set             group all mass $(1330*v_dx^2)
+set             group all sph/rho 1330
+pair_style      sph/solid ${{dx}}
+neighbor        $(0.3*v_dx) bin
+neigh_modify    every 1 delay 0 check yes
+pair_coeff      * * file mining_waste.sphsoil mining_waste
+fix             integrate all sph/solid
+fix             dry all sph/shrink ramp steps 2000 strain 1e-3 &
+                control kinetic {DRIFT_RATIO} every {DRIFT_EVERY} law scale @STEADY@
+velocity        all set @VX@ @VY@ 0.0 units box
+timestep        $(0.9*f_integrate)
+thermo_style    custom step f_dry f_dry[2]
+thermo_modify   format float %.17g
+thermo          {DRIFT_EVERY}
+run             600
+"""
+
+
+def drifting_block_run(lmp_run, drift, steady):
+    name = f"drift{drift[0]}_steady{steady}"
+    text = (DRIFTING_BLOCK.replace("@VX@", repr(drift[0])).replace("@VY@", repr(drift[1]))
+            .replace("@STEADY@", f"steady {steady}" if steady else ""))
+    lmp_run.script(text, name=f"in.{name}", log=f"log.{name}")
+    return thermo_runs(lmp_run.workdir / f"log.{name}")[0]
+
+
+def test_steady_measure_does_not_count_a_drift(lmp_run):
+    """Under 'steady M' the control measures each atom's departure from its running mean
+    velocity, so a block drifting at 1 cm/s reads as the same block at rest: the same ratio
+    at every check and the same shrinkage applied.  Without it the drift's kinetic energy
+    reads as moving and slows the drying."""
+    drift = (0.01, -0.004)
+    rest = drifting_block_run(lmp_run, (0.0, 0.0), 1e-3)
+    drifting = drifting_block_run(lmp_run, drift, 1e-3)
+    plain = drifting_block_run(lmp_run, drift, 0)
+    print(f"ratio at rest up to {rest['f_dry[2]'].max():.3e}, drifting {drifting['f_dry[2]'].max():.3e}"
+          f", drifting without 'steady' {plain['f_dry[2]'][1:].min():.3e} to "
+          f"{plain['f_dry[2]'].max():.3e}; applied {rest['f_dry'][-1]:.4e}, "
+          f"{drifting['f_dry'][-1]:.4e}, {plain['f_dry'][-1]:.4e}")
+    # the block must load the control: some checks above its ratio, some below
+    assert np.any(rest["f_dry[2]"] > DRIFT_RATIO) and np.any(rest["f_dry[2]"][1:] < DRIFT_RATIO)
+    np.testing.assert_allclose(drifting["f_dry[2]"], rest["f_dry[2]"], rtol=1e-6, atol=1e-12)
+    np.testing.assert_allclose(drifting["f_dry"], rest["f_dry"], rtol=1e-6, atol=1e-15)
+    assert np.all(plain["f_dry[2]"][1:] > DRIFT_RATIO)
+    assert plain["f_dry"][-1] < 0.5 * rest["f_dry"][-1]
+
+
+def test_steady_measure_counts_ringing_faster_than_its_memory(lmp_run):
+    """The ringing strip under a memory seven times its period (4 h / c = 0.28 ms for a
+    4 mm strip): the running mean follows the ringing by a few per cent of its amplitude, so
+    the control sees almost all of the kinetic energy and slows as often as without the
+    steady measure."""
+    text = STRIP.replace("@LAW@", "scale")
+    lmp_run.script(text, name="in.plain", log="log.plain")
+    lmp_run.script(text.replace("law scale", "law scale steady 2e-3"), name="in.steady",
+                   log="log.steady")
+    plain = thermo_runs(lmp_run.workdir / "log.plain")[0]
+    steady = thermo_runs(lmp_run.workdir / "log.steady")[0]
+    slowed = {name: int(np.sum(d["f_dry[2]"][1:-1] > RATIO)) for name, d in
+              (("plain", plain), ("steady", steady))}
+    print(f"largest ratio {plain['f_dry[2]'].max():.3e} and {steady['f_dry[2]'].max():.3e} with "
+          f"'steady'; intervals slowed {slowed}; applied {plain['f_dry'][-1]:.4e} and "
+          f"{steady['f_dry'][-1]:.4e}")
+    assert steady["f_dry[2]"].max() == pytest.approx(plain["f_dry[2]"].max(), rel=0.05)
+    assert slowed["steady"] >= 0.9 * slowed["plain"]
+    assert steady["f_dry"][-1] == pytest.approx(plain["f_dry"][-1], rel=0.1)

@@ -21,18 +21,18 @@ STATE = ("dump final soil custom 1 final.dump id x y vx vy c_props[*] c_more[*]\
 MORE = "compute more soil property/atom rho sxy syz sxz\n"
 
 
-def continued_in_one_process(lmp_run, tau, law, ratio):
+def continued_in_one_process(lmp_run, tau, law, ratio, steady):
     """The reference: two run commands in one process, the second with the same setup a
     restart gets (re-neighbouring, re-sorting, forces recomputed)."""
     text = MOULD_2D + f"run             {HALF}\n" + MORE + STATE + f"run             {HALF}\n"
-    settings = {**SETTINGS, "tau": tau, "law": law, "control": ratio}
+    settings = {**SETTINGS, "tau": tau, "law": law, "control": ratio, "steady": steady}
     lmp_run.script(text, name="in.reference", variables=settings, log="log.reference")
     return last_state(lmp_run.workdir / "final.dump"), shrinkage(lmp_run.workdir / "log.reference")
 
 
-def restarted(lmp_run, tau, law, ratio):
+def restarted(lmp_run, tau, law, ratio, steady):
     first = MOULD_2D + f"run             {HALF}\nwrite_restart   half.restart\n"
-    settings = {**SETTINGS, "tau": tau, "law": law, "control": ratio}
+    settings = {**SETTINGS, "tau": tau, "law": law, "control": ratio, "steady": steady}
     lmp_run.script(first, name="in.first", variables=settings, log="log.first")
     # the second half: geometry, atoms, pair style and the fixes' state come from the file;
     # the fixes are given again under their IDs, which hands them their saved state
@@ -45,7 +45,7 @@ def restarted(lmp_run, tau, law, ratio):
              "fix integrate soil sph/solid",
              "fix base base sph/wall ylo 0.0" + (f" shear_strength {tau}" if tau else ""),
              "fix dry soil sph/shrink ramp time ${ramp} strain ${strain} rule ${rule} "
-             f"control kinetic {ratio} law {law}",
+             f"control kinetic {ratio} law {law}" + (f" steady {steady}" if steady else ""),
              "fix damage soil sph/damage energy * 0.02",
              "fix weight soil gravity 9.81 vector 0 -1 0",
              f"fix damp soil viscous $(1330*{dx!r}^2/0.02)",
@@ -69,11 +69,13 @@ def shrinkage(log):
 
 # tau: the base bonded, or an interface that slips, whose anchors the restart file holds;
 # law and ratio: the control's; under scale at 0.001 the half-way check withholds 0.6 of the
-# rate, a share the file holds
-@pytest.mark.parametrize("tau, law, ratio", [(0, "hold", 0.01), (500, "scale", 0.001)])
-def test_restart_continues_bitwise(lmp_run, tau, law, ratio):
-    reference, reference_shrinkage = continued_in_one_process(lmp_run, tau, law, ratio)
-    continued, continued_shrinkage = restarted(lmp_run, tau, law, ratio)
+# rate, a share the file holds; steady: the memory of the mean velocities the control's
+# measure subtracts, per-atom state the file holds (0: none)
+@pytest.mark.parametrize("tau, law, ratio, steady", [(0, "hold", 0.01, 0), (500, "scale", 0.001, 0),
+                                                     (500, "scale", 0.001, 0.001)])
+def test_restart_continues_bitwise(lmp_run, tau, law, ratio, steady):
+    reference, reference_shrinkage = continued_in_one_process(lmp_run, tau, law, ratio, steady)
+    continued, continued_shrinkage = restarted(lmp_run, tau, law, ratio, steady)
     assert reference["c_props[1]"].sum() > 0, "the run should have damaged particles"
     assert continued_shrinkage == reference_shrinkage
     for column in reference:

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 using namespace LAMMPS_NS::SPHSoil;
 
 TEST(ControlLaw, BothLoadAtFullRateAtOrBelowTheLimit)
@@ -40,4 +43,63 @@ TEST(ControlLaw, NamesRoundTrip)
   EXPECT_EQ(law, ControlLaw::HOLD);
   EXPECT_FALSE(control_law_named("Scale", law));
   EXPECT_FALSE(control_law_named("", law));
+}
+
+namespace {
+// the control's running mean of a sampled signal, as fix sph/shrink keeps it per atom
+template <typename Signal> double departure_after(Signal signal, double interval, double memory,
+                                                  int samples, double *mean_out = nullptr)
+{
+  const double weight = running_mean_weight(interval, memory);
+  double mean = signal(0.0), departure = 0.0;
+  for (int k = 1; k <= samples; k++) {
+    const double value = signal(k * interval);
+    departure = value - mean;
+    mean += weight * departure;
+  }
+  if (mean_out) *mean_out = mean;
+  return departure;
+}
+}    // namespace
+
+TEST(RunningMean, WeightIsTheSampleIntervalOverTheMemoryAndAtMostOne)
+{
+  EXPECT_DOUBLE_EQ(running_mean_weight(1e-5, 2e-3), 5e-3);
+  EXPECT_EQ(running_mean_weight(2e-3, 2e-3), 1.0);
+  EXPECT_EQ(running_mean_weight(1.0, 2e-3), 1.0);
+}
+
+TEST(RunningMean, SteadyMotionDepartsFromItsMeanByNothing)
+{
+  // a layer slipping at a constant rate: its velocity is its own mean
+  EXPECT_NEAR(departure_after([](double) { return 3.7e-3; }, 1e-5, 2e-3, 5000), 0.0, 1e-18);
+}
+
+TEST(RunningMean, SteadyAccelerationDepartsByItsRateTimesTheMemory)
+{
+  // v = a t: a running mean updated after each sample advances by a times the interval per
+  // sample once settled, which takes a departure of a times the memory
+  const double a = 0.4, interval = 1e-5, memory = 2e-3;
+  const double departure = departure_after([a](double t) { return a * t; }, interval, memory,
+                                           20000);
+  EXPECT_NEAR(departure, a * memory, 1e-9 * a * memory);
+}
+
+TEST(RunningMean, RingingFasterThanTheMemoryIsCountedWhole)
+{
+  // a ringing of period P under a memory of 5 P: the mean follows it with an amplitude of
+  // 1 / sqrt(1 + (2 pi 5)^2) = 3.2 %, a quarter period behind, so the departure keeps
+  // 1 / sqrt(1 + (2 pi 5)^-2) = 99.9 % of the amplitude
+  const double period = 1e-3, memory = 5e-3, interval = 1e-5;
+  const double omega = 2.0 * 3.14159265358979323846 / period;
+  double largest_mean = 0.0, largest_departure = 0.0;
+  for (int samples = 40000; samples < 40100; samples++) {
+    double mean;
+    const double departure = departure_after([omega](double t) { return std::sin(omega * t); },
+                                             interval, memory, samples, &mean);
+    largest_mean = std::max(largest_mean, std::fabs(mean));
+    largest_departure = std::max(largest_departure, std::fabs(departure));
+  }
+  EXPECT_NEAR(largest_mean, 1.0 / std::sqrt(1.0 + std::pow(omega * memory, 2)), 2e-3);
+  EXPECT_NEAR(largest_departure, 1.0 / std::sqrt(1.0 + std::pow(omega * memory, -2)), 2e-3);
 }
