@@ -137,9 +137,12 @@ FixSPHShrink::FixSPHShrink(LAMMPS *lmp, int narg, char **arg) :
   if (kinetic_ratio > 0.0) nevery = check_every;
 
   if (steady_memory > 0.0) {
-    // the mean velocities move with the atoms and go into restart files
+    // the mean velocities move with the atoms, go into restart files and dumps (f_ID[1-3])
     restart_peratom = 1;
     create_attribute = 1;
+    peratom_flag = 1;
+    size_peratom_cols = 3;
+    peratom_freq = 1;    // the means as of the last check
     FixSPHShrink::grow_arrays(atom->nmax);
     atom->add_callback(Atom::GROW);
     atom->add_callback(Atom::RESTART);
@@ -373,6 +376,7 @@ void FixSPHShrink::restart(char *buf)
 void FixSPHShrink::grow_arrays(int nmax)
 {
   memory->grow(mean_velocity, nmax, 3, "sph/shrink:mean_velocity");
+  array_atom = mean_velocity;
 }
 
 /* ----------------------------------------------------------------------

@@ -6,7 +6,7 @@ ringing."""
 import numpy as np
 import pytest
 
-from sphsoil.lammps_output import thermo_runs
+from sphsoil.lammps_output import dump_frames, thermo_runs
 from test_desiccation import MOULD_2D
 
 RATIO, EVERY, RAMP_STEPS, STRAIN = 0.01, 5, 2000, 1.0e-3
@@ -160,27 +160,34 @@ timestep        $(0.9*f_integrate)
 thermo_style    custom step f_dry f_dry[2]
 thermo_modify   format float %.17g
 thermo          {DRIFT_EVERY}
+@DUMP@
 run             600
 """
 
 
 def drifting_block_run(lmp_run, drift, steady):
     name = f"drift{drift[0]}_steady{steady}"
+    # the running means, per atom, at the end
+    dump = (f"dump means all custom 600 means.{name} id f_dry[1] f_dry[2]\n"
+            "dump_modify means sort id format float %.17g") if steady else ""
     text = (DRIFTING_BLOCK.replace("@VX@", repr(drift[0])).replace("@VY@", repr(drift[1]))
-            .replace("@STEADY@", f"steady {steady}" if steady else ""))
+            .replace("@STEADY@", f"steady {steady}" if steady else "").replace("@DUMP@", dump))
     lmp_run.script(text, name=f"in.{name}", log=f"log.{name}")
-    return thermo_runs(lmp_run.workdir / f"log.{name}")[0]
+    thermo = thermo_runs(lmp_run.workdir / f"log.{name}")[0]
+    means = list(dump_frames(lmp_run.workdir / f"means.{name}"))[-1][2] if steady else None
+    return thermo, means
 
 
 def test_steady_measure_does_not_count_a_drift(lmp_run):
     """Under 'steady M' the control measures each atom's departure from its running mean
     velocity, so a block drifting at 1 cm/s reads as the same block at rest: the same ratio
-    at every check and the same shrinkage applied.  Without it the drift's kinetic energy
-    reads as moving and slows the drying."""
+    at every check and the same shrinkage applied, and the mean velocities the fix dumps
+    are those at rest plus the drift.  Without it the drift's kinetic energy reads as
+    moving and slows the drying."""
     drift = (0.01, -0.004)
-    rest = drifting_block_run(lmp_run, (0.0, 0.0), 1e-3)
-    drifting = drifting_block_run(lmp_run, drift, 1e-3)
-    plain = drifting_block_run(lmp_run, drift, 0)
+    rest, rest_means = drifting_block_run(lmp_run, (0.0, 0.0), 1e-3)
+    drifting, drifting_means = drifting_block_run(lmp_run, drift, 1e-3)
+    plain, _ = drifting_block_run(lmp_run, drift, 0)
     print(f"ratio at rest up to {rest['f_dry[2]'].max():.3e}, drifting {drifting['f_dry[2]'].max():.3e}"
           f", drifting without 'steady' {plain['f_dry[2]'][1:].min():.3e} to "
           f"{plain['f_dry[2]'].max():.3e}; applied {rest['f_dry'][-1]:.4e}, "
@@ -189,6 +196,10 @@ def test_steady_measure_does_not_count_a_drift(lmp_run):
     assert np.any(rest["f_dry[2]"] > DRIFT_RATIO) and np.any(rest["f_dry[2]"][1:] < DRIFT_RATIO)
     np.testing.assert_allclose(drifting["f_dry[2]"], rest["f_dry[2]"], rtol=1e-6, atol=1e-12)
     np.testing.assert_allclose(drifting["f_dry"], rest["f_dry"], rtol=1e-6, atol=1e-15)
+    # the means the fix dumps are the block's at rest plus the drift
+    for k, column in enumerate(("f_dry[1]", "f_dry[2]")):
+        np.testing.assert_allclose(drifting_means[column] - rest_means[column], drift[k],
+                                   rtol=1e-6)
     assert np.all(plain["f_dry[2]"][1:] > DRIFT_RATIO)
     assert plain["f_dry"][-1] < 0.5 * rest["f_dry"][-1]
 
