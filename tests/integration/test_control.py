@@ -85,7 +85,7 @@ def mould(lmp_run, law, name=None, **settings):
     folder = lmp_run.workdir / (name or law)
     folder.mkdir()
     variables = {"h": 0.008, "dx": 1e-3, "tau": 1000, "control": 0.0005, "law": law,
-                 "images": "no", "out": folder, **settings}
+                 "hourglass": 0, "images": "no", "out": folder, **settings}
     lmp_run(MOULD_2D, variables=variables, log=f"{folder}/log.lammps")
     # time shrinkage cracks spacing cracked uplift through mean_gap spread debonded KE/SE
     return np.loadtxt(folder / "cracks.dat")
@@ -116,15 +116,18 @@ def test_scaled_rate_cracks_the_mould_as_load_hold_does(lmp_run):
 
 
 def test_held_mode_and_scaled_rate_crack_alike_under_two_ramps(lmp_run):
-    """With the hourglass control and the scaled rate, the 500 Pa mould (h = 4 mm, dx = 1 mm)
-    cracks alike under ramps a factor 4 apart: the same count within 1 and the same spacing
-    (length over pieces) within 10 %, and it dries to the end."""
+    """The 2D example's default drying (the hourglass control, the scaled rate at 0.0005, the
+    500 Pa interface) on the coarse mould (h = 4 mm, dx = 1 mm) cracks alike under ramps a
+    factor 4 apart: the same count within 1 and the same spacing (length over pieces) within
+    10 %; it dries to the end, and the base stays bonded under the middle of the pieces (under
+    20 % of the length debonded)."""
     series = {ramp: mould(lmp_run, "scale", name=f"ramp{ramp}", h=0.004, tau=500, hourglass=0.3,
                           ramp=ramp) for ramp in (0.05, 0.2)}
     for ramp, d in series.items():
         print(f"ramp {ramp} s: {d[-1, 2]:.0f} cracks, spacing {1e3 * d[-1, 3]:.1f} mm, "
               f"debonded {1e3 * d[-1, 9]:.1f} mm")
         assert d[-1, 1] == pytest.approx(0.05)
+        assert d[-1, 9] < 0.2 * 0.1
     fast, slow = series[0.05][-1], series[0.2][-1]
     assert fast[2] >= 1 and abs(fast[2] - slow[2]) <= 1
     assert slow[3] == pytest.approx(fast[3], rel=0.10)

@@ -4,7 +4,7 @@ its analytic state, first damage, a bar broken in tension, and the paper's mould
 import numpy as np
 import pytest
 
-from conftest import EXAMPLES
+from conftest import EXAMPLES, lammps_error
 from sphsoil.lammps_output import last_frame, thermo_runs
 
 E, NU, SIGMA_T = 4.0e6, 0.2, 4.0e3    # the paper's soil (Table 1)
@@ -63,10 +63,41 @@ def test_bar_breaks_in_one_band_at_the_strength(lmp_run):
     assert broken.max() - broken.min() <= 2.0e-3    # a single band of at most three layers
 
 
-# the paper's trend with the paper's rule and loading: brittle damage, the plain ramp, no
-# damping, no gravity
-MOULD_TEST = {"ramp": 0.02, "settle": 0.005, "strain": 0.02, "images": "no", "model": "brittle",
-              "control": 0, "damping": 0, "gravity": "no"}
+# the paper's trend with the paper's procedure: brittle damage, the plain ramp, a bonded base,
+# no damping, gravity or hourglass control
+MOULD_TEST = {"ramp": 0.02, "settle": 0.005, "strain": 0.02, "images": "no", "procedure": "paper"}
+
+
+# what -var procedure paper stands for, given one by one
+PAPER_PROCEDURE = {"model": "brittle", "control": 0, "damping": 0, "gravity": "no", "tau": 0,
+                   "hourglass": 0}
+
+
+def test_paper_procedure_is_its_settings(lmp_run):
+    """-var procedure paper runs the mould exactly as its settings given one by one: the same
+    record and the same particles, bit for bit."""
+    short = {"dx": 1e-3, "ramp": 0.005, "settle": 0.001, "strain": 0.01, "images": "no"}
+    runs = {}
+    for name, settings in (("switch", {"procedure": "paper"}), ("settings", PAPER_PROCEDURE)):
+        folder = lmp_run.workdir / name
+        folder.mkdir()
+        lmp_run(MOULD_2D, variables={**short, **settings, "out": folder},
+                log=f"{folder}/log.lammps")
+        runs[name] = [(folder / f).read_text() for f in ("cracks.dat", "soil.dump", "log.lammps")]
+    # the commands the switch's run executed, variables substituted
+    executed = [line.split() for line in runs["switch"][2].splitlines()
+                if line.startswith(("fix", "pair_style")) and "$" not in line]
+    assert ["sph/damage", "model", "brittle"] in [words[3:6] for words in executed]
+    assert not any({"shear_strength", "gravity", "viscous", "control"} & set(words)
+                   for words in executed)
+    assert ["pair_style", "sph/solid", "0.001", "hourglass", "0"] in executed
+    assert runs["switch"][:2] == runs["settings"][:2]
+
+
+@pytest.mark.parametrize("mould", [MOULD_3D, MOULD_2D], ids=["3d", "2d"])
+def test_unknown_procedure_is_an_error(lmp_run, mould):
+    output = lmp_run(mould, variables={"procedure": "papers"}, expect_error=True)
+    assert lammps_error(output) == f"{mould.name}: procedure papers must be quasistatic or paper"
 
 
 def mould_2d(lmp_run, h, nprocs=1):
@@ -116,8 +147,7 @@ def test_base_holds_the_layer_without_slip(lmp_run):
     """Elastic mould, damage off: next to the no-slip base the layer moves sideways far less
     than its free top (a frictionless base would let both move alike)."""
     lmp_run(MOULD_3D, variables={"ramp": 0.005, "settle": 0.002, "strain": 0.005,
-                                 "images": "no", "model": "none", "control": 0, "damping": 0,
-                                 "gravity": "no"})
+                                 "images": "no", "procedure": "paper", "model": "none"})
     _, _, d = last_frame(lmp_run.workdir / "soil.dump")
     z0, shift = d["c_props[7]"], d["x"] - d["c_props[5]"]
     bottom, top = z0 <= z0.min() + 1e-9, z0 >= z0.max() - 1e-9
@@ -127,12 +157,13 @@ def test_base_holds_the_layer_without_slip(lmp_run):
     assert d["z"].min() > 0.0
 
 
-# --- the quasi-static drying of the crack band (the examples' defaults) ---------------------
+# --- the quasi-static drying of the crack band under load/hold ------------------------------
 
 def quasi_static_mould(lmp_run, ramp, tau=0):
     folder = lmp_run.workdir / f"ramp{ramp}_tau{tau}"
     folder.mkdir()
     lmp_run(MOULD_2D, variables={"h": 0.008, "dx": 1e-3, "ramp": ramp, "tau": tau,
+                                 "control": 0.005, "law": "hold", "hourglass": 0,
                                  "images": "no", "out": folder}, log=f"{folder}/log.lammps")
     # time shrinkage cracks spacing cracked uplift through mean_gap spread debonded KE/SE
     return np.loadtxt(folder / "cracks.dat")

@@ -116,7 +116,7 @@ def test_mould_stress_builds_up_at_tau_over_h(lmp_run):
     h, tau, length, dx = 0.008, 500.0, 0.1, 1e-3
     lmp_run(EXAMPLES / "desiccation" / "in.desiccation2d",
             variables={"h": h, "dx": dx, "tau": tau, "model": "none", "strain": 0.0015,
-                       "images": "no"})
+                       "control": 0.005, "law": "hold", "hourglass": 0, "images": "no"})
     _, _, d = last_frame(lmp_run.workdir / "soil.dump")
     column = np.rint(d["c_props[5]"] / dx - 0.5).astype(int)
     mean = np.array([d["c_props[2]"][column == k].mean() for k in range(column.max() + 1)])

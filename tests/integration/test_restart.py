@@ -21,18 +21,20 @@ STATE = ("dump final soil custom 1 final.dump id x y vx vy c_props[*] c_more[*]\
 MORE = "compute more soil property/atom rho sxy syz sxz\n"
 
 
-def continued_in_one_process(lmp_run, tau, law, ratio, steady):
+def continued_in_one_process(lmp_run, tau, law, ratio, steady, hourglass):
     """The reference: two run commands in one process, the second with the same setup a
     restart gets (re-neighbouring, re-sorting, forces recomputed)."""
     text = MOULD_2D + f"run             {HALF}\n" + MORE + STATE + f"run             {HALF}\n"
-    settings = {**SETTINGS, "tau": tau, "law": law, "control": ratio, "steady": steady}
+    settings = {**SETTINGS, "tau": tau, "law": law, "control": ratio, "steady": steady,
+                "hourglass": hourglass}
     lmp_run.script(text, name="in.reference", variables=settings, log="log.reference")
     return last_state(lmp_run.workdir / "final.dump"), shrinkage(lmp_run.workdir / "log.reference")
 
 
-def restarted(lmp_run, tau, law, ratio, steady):
+def restarted(lmp_run, tau, law, ratio, steady, hourglass):
     first = MOULD_2D + f"run             {HALF}\nwrite_restart   half.restart\n"
-    settings = {**SETTINGS, "tau": tau, "law": law, "control": ratio, "steady": steady}
+    settings = {**SETTINGS, "tau": tau, "law": law, "control": ratio, "steady": steady,
+                "hourglass": hourglass}
     lmp_run.script(first, name="in.first", variables=settings, log="log.first")
     # the second half: geometry, atoms, pair style and the fixes' state come from the file;
     # the fixes are given again under their IDs, which hands them their saved state
@@ -70,12 +72,15 @@ def shrinkage(log):
 # tau: the base bonded, or an interface that slips, whose anchors the restart file holds;
 # law and ratio: the control's; under scale at 0.001 the half-way check withholds 0.6 of the
 # rate, a share the file holds; steady: the memory of the mean velocities the control's
-# measure subtracts, per-atom state the file holds (0: none)
-@pytest.mark.parametrize("tau, law, ratio, steady", [(0, "hold", 0.01, 0), (500, "scale", 0.001, 0),
-                                                     (500, "scale", 0.001, 0.001)])
-def test_restart_continues_bitwise(lmp_run, tau, law, ratio, steady):
-    reference, reference_shrinkage = continued_in_one_process(lmp_run, tau, law, ratio, steady)
-    continued, continued_shrinkage = restarted(lmp_run, tau, law, ratio, steady)
+# measure subtracts, per-atom state the file holds (0: none); hourglass: the pair's control,
+# whose stiffness the file holds (the last case is the examples' default drying)
+@pytest.mark.parametrize("tau, law, ratio, steady, hourglass",
+                         [(0, "hold", 0.01, 0, 0), (500, "scale", 0.001, 0, 0),
+                          (500, "scale", 0.001, 0.001, 0.3)])
+def test_restart_continues_bitwise(lmp_run, tau, law, ratio, steady, hourglass):
+    settings = (tau, law, ratio, steady, hourglass)
+    reference, reference_shrinkage = continued_in_one_process(lmp_run, *settings)
+    continued, continued_shrinkage = restarted(lmp_run, *settings)
     assert reference["c_props[1]"].sum() > 0, "the run should have damaged particles"
     assert continued_shrinkage == reference_shrinkage
     for column in reference:
