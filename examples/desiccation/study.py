@@ -4,11 +4,13 @@
 crack count and spacing against h for each spacing, with the crack pictures, and with more
 than one spacing a table of the same measures against dx.
 
-    /usr/bin/python3 study.py --dim 3 --dx 1e-3 --np 2          # coarse 3D, ~20 min
-    /usr/bin/python3 study.py --dim 2 --dx 0.5e-3               # 2D section, ~2 min
-    /usr/bin/python3 study.py --dim 3 --dx 0.5e-3 --np 2        # the paper's resolution, hours
+    /usr/bin/python3 study.py --dim 3 --dx 1e-3 --np 2          # coarse 3D, hours
+    /usr/bin/python3 study.py --dim 2 --dx 0.5e-3               # 2D section, ~20 min
+    /usr/bin/python3 study.py --dim 3 --dx 0.5e-3 --np 2        # the paper's resolution, a day
     /usr/bin/python3 study.py --dim 2 --h 0.008 --dx 1e-3 0.5e-3 0.25e-3 --jobs 2
-                                                   # resolution study, ~40 min on 2 cores
+                                                   # resolution study, ~1 h on 2 cores
+    (times under the examples' default drying, doc/desiccation.md; --set control=0.005
+    law=hold hourglass=0 tau=0 for the faster drying of earlier versions)
 
 Needs the build (build/lmp) and Debian's python3-numpy and python3-matplotlib.
 """

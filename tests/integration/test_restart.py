@@ -73,7 +73,7 @@ def shrinkage(log):
 # law and ratio: the control's; under scale at 0.001 the half-way check withholds 0.6 of the
 # rate, a share the file holds; steady: the memory of the mean velocities the control's
 # measure subtracts, per-atom state the file holds (0: none); hourglass: the pair's control,
-# whose stiffness the file holds (the last case is the examples' default drying)
+# whose stiffness the file holds (the last case has every piece of the 3D example's drying)
 @pytest.mark.parametrize("tau, law, ratio, steady, hourglass",
                          [(0, "hold", 0.01, 0, 0), (500, "scale", 0.001, 0, 0),
                           (500, "scale", 0.001, 0.001, 0.3)])
