@@ -108,6 +108,13 @@ if(PKG_OPENMP AND SPH_SOIL_OMP_SOURCES)
   target_include_directories(lammps PRIVATE ${SPH_SOIL_PKG_DIR}/OPENMP)
   RegisterStyles(${SPH_SOIL_PKG_DIR}/OPENMP)
 endif()
+# The force pass takes square roots in SIMD lanes.  C's errno for sqrt of a negative number
+# would put a branch and a library call in each lane and keep the loop scalar; the package
+# reads no errno.  Only the package's own sources get the flag.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT CMAKE_VERSION VERSION_LESS 3.18)
+  set_source_files_properties(${SPH_SOIL_SOURCES} ${SPH_SOIL_OMP_SOURCES} TARGET_DIRECTORY lammps
+    PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+endif()
 
 set(_style_dir ${CMAKE_BINARY_DIR}/lammps/styles)
 GenerateStyleHeaders(${_style_dir})

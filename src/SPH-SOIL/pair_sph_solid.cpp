@@ -63,6 +63,29 @@ static_assert(DISPLACEMENT_GRADIENT == PairSPHSolid::NFIRST_PASS && DISPLACEMENT
               "the hourglass row: the first pass's, displacement gradient, soil moment");
 static_assert(PairSPHSolid::NFIRST_PASS >= NTERMS, "the force terms fit a first-pass row");
 constexpr int PAIR_BLOCK = 16;    // neighbours computed together in one SIMD loop
+
+// The force pass's packed neighbour values: one row of PAIR_BLOCK columns per quantity.
+// x_i - x_j, |x_i - x_j|^2, m_i m_j (0 for pairs the loop does not serve), rho_j, the force
+// terms; v_i - v_j and the pair's mean sound speed (viscosity); u_j, its gradient and the
+// pair's hourglass modulus (hourglass control); whether the pair may be cracked, c_j and the
+// crack field of j (cut pairs).
+constexpr int PACK_DEL = 0, PACK_RSQ = 3, PACK_MASSES = 4, PACK_RHO = 5, PACK_TERMS = 6;
+constexpr int PACK_VELOCITY = PACK_TERMS + NTERMS, PACK_SOUND_SPEED = PACK_VELOCITY + 3;
+constexpr int PACK_DISPLACEMENT = PACK_SOUND_SPEED + 1;
+constexpr int PACK_DISPLACEMENT_GRADIENT = PACK_DISPLACEMENT + 3;
+constexpr int PACK_HOURGLASS_MODULUS = PACK_DISPLACEMENT_GRADIENT + NGRADIENT;
+constexpr int PACK_CUT_PAIR = PACK_HOURGLASS_MODULUS + 1, PACK_CUT = PACK_CUT_PAIR + 1;
+constexpr int PACK_CRACK_FIELD = PACK_CUT + 1;
+constexpr int NPACKED = PACK_CRACK_FIELD + PairSPHSolid::NCRACK_FIELD;
+
+// the N values of lane k from rows row.. of a packed block, into a per-lane array that the
+// compiler keeps in registers once the copy is unrolled
+template <int N>
+inline void unpack(const double (*packed)[PAIR_BLOCK], int row, int k, double *values)
+{
+#pragma GCC unroll 16
+  for (int c = 0; c < N; c++) values[c] = packed[row + c][k];
+}
 constexpr double VISCOSITY_GUARD = 0.01;    // Monaghan's 0.01 h^2 against coincident pairs
 // below h = dp the support holds only nearest neighbours; far above it the cubic spline
 // pairs particles up (the pairing instability)
@@ -1273,74 +1296,115 @@ void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_contex
     const int mask_i = mask[i];
     // pairs of two atoms in the crack zone may be cracked: they carry the weights of sph_crack.h
     const bool cracked_i = CRACK && zone[i] > 0.0;
+    const double *field_i = CRACK ? field + NCRACK_FIELD * i : nullptr;
+    const double cut_i = CRACK ? cut[i] : 0.0;
     const double *speed_i = mean_sound_speed[type[i]];
     const double *hourglass_modulus_i = HOURGLASS ? hourglass_modulus[type[i]] : nullptr;
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     double fi[3] = {0.0, 0.0, 0.0};
 
-    // neighbours in blocks: a branch-free loop computes the pair forces of a block (one
-    // SIMD lane per pair), a short scalar loop hands them out
+    // neighbours in blocks: a scalar loop packs each neighbour's values into a block's
+    // columns (structure of arrays, as LAMMPS's INTEL package packs its neighbours), a
+    // branch-free loop with unit-stride reads computes the pair forces (one SIMD lane per
+    // pair), and a short scalar loop hands them out.  Wall pairs take their own scalar path.
     for (int first = 0; first < jnum; first += PAIR_BLOCK) {
       const int nblock = MIN(PAIR_BLOCK, jnum - first);
       int js[PAIR_BLOCK];
+      double nb[NPACKED][PAIR_BLOCK];
       double out[3][PAIR_BLOCK];
-      int special = 0;
-      for (int k = 0; k < nblock; k++) js[k] = jlist[first + k] & NEIGHMASK;
-
-#if defined(_OPENMP)
-#pragma omp simd reduction(| : special)
-#endif
+      // the packing is a scalar loop (a pair with a wall's virtual particle is computed in it
+      // at once): the gathers a vectorised packing would take are slower than scalar loads
       for (int k = 0; k < nblock; k++) {
-        const int j = js[k];
-        double del[3], rsq = 0.0;
+        const int j = jlist[first + k] & NEIGHMASK;
+        js[k] = j;
+        const double *x_j = xf + 3 * j;
+        double del[3] = {0.0, 0.0, 0.0}, rsq = 0.0;
         for (int c = 0; c < DIM; c++) {
-          del[c] = xi[c] - xf[3 * j + c];
+          del[c] = xi[c] - x_j[c];
+          nb[PACK_DEL + c][k] = del[c];
           rsq += del[c] * del[c];
         }
         const bool inside = rsq < cutoff_sq;
         const bool wall = (mask_i | mask[j]) & walls_present;
-        special |= (inside && wall);
-        const bool use = inside && !wall;
+        if (inside && wall) wall_force_pair(i, j, rsq, del[0], del[1], del[2], f, tally_context);
+        nb[PACK_RSQ][k] = rsq;
+        // m_i m_j for the pairs this loop serves, 0 for the others
+        nb[PACK_MASSES][k] = inside && !wall ? mass_i * rmass[j] : 0.0;
+        nb[PACK_RHO][k] = rho[j];
+        const double *terms_j = tf + stride * j;
+        for (int c = 0; c < NTERMS; c++) nb[PACK_TERMS + c][k] = terms_j[c];
+        if (VISCOUS) {
+          const double *v_j = vf + 3 * j;
+          for (int c = 0; c < DIM; c++) nb[PACK_VELOCITY + c][k] = vi[c] - v_j[c];
+          nb[PACK_SOUND_SPEED][k] = speed_i[type[j]];
+        }
+        if (HOURGLASS) {
+          const double *u_j = uf + 3 * j;
+          for (int c = 0; c < DIM; c++) nb[PACK_DISPLACEMENT + c][k] = u_j[c];
+          for (int c = 0; c < NGRADIENT; c++)
+            nb[PACK_DISPLACEMENT_GRADIENT + c][k] = terms_j[DISPLACEMENT_GRADIENT + c];
+          nb[PACK_HOURGLASS_MODULUS][k] = hourglass_modulus_i[type[j]];
+        }
+        if (CRACK) {
+          // pairs of two atoms in the crack zone may be cracked
+          nb[PACK_CUT_PAIR][k] = cracked_i && zone[j] > 0.0 ? 1.0 : 0.0;
+          nb[PACK_CUT][k] = cut[j];
+          const double *field_j = field + NCRACK_FIELD * j;
+          for (int c = 0; c < NCRACK_FIELD; c++) nb[PACK_CRACK_FIELD + c][k] = field_j[c];
+        }
+      }
+
+      for (int k = 0; k < nblock; k++) {
+        double del[3] = {0.0, 0.0, 0.0};
+        unpack<DIM>(nb, PACK_DEL, k, del);
+        const double rsq = nb[PACK_RSQ][k];
+        double terms_j[NTERMS];
+        unpack<NTERMS>(nb, PACK_TERMS, k, terms_j);
 
         const double r = sqrt(rsq);
         double w = 0.0, gw;
         if (STABILISED) w_kernel.evaluate(r, w, gw);
         else gw = w_kernel.gradient_over_r_fast(r);
 
-        const double *terms_j = tf + stride * j;
         double pi_ab = 0.0, fn = 0.0;
         if (VISCOUS) {
           double vdotx = 0.0;
-          for (int c = 0; c < DIM; c++) vdotx += (vi[c] - vf[3 * j + c]) * del[c];
-          pi_ab = artificial_viscosity(vdotx, rsq, h, h_sq_eps, speed_i[type[j]], rho_i + rho[j],
-                                       visc_alpha, visc_beta);
+          for (int c = 0; c < DIM; c++) vdotx += nb[PACK_VELOCITY + c][k] * del[c];
+          pi_ab = artificial_viscosity(vdotx, rsq, h, h_sq_eps, nb[PACK_SOUND_SPEED][k],
+                                       rho_i + nb[PACK_RHO][k], visc_alpha, visc_beta);
         }
         // the hourglass control's pair tension enters T as a negative pressure
         double hourglass_t = 0.0;
         if (HOURGLASS) {
-          const double along =
-              unresolved_along<DIM>(uf + 3 * i, uf + 3 * j, del, terms_i + DISPLACEMENT_GRADIENT,
-                                    terms_j + DISPLACEMENT_GRADIENT);
-          hourglass_t = hourglass_tension(along, rsq + h_sq_eps, hourglass_modulus_i[type[j]],
-                                          rho_i, rho[j]);
+          double u_j[3], gradient_j[NGRADIENT];
+          unpack<DIM>(nb, PACK_DISPLACEMENT, k, u_j);
+          unpack<NGRADIENT>(nb, PACK_DISPLACEMENT_GRADIENT, k, gradient_j);
+          const double along = unresolved_along<DIM>(uf + 3 * i, u_j, del,
+                                                     terms_i + DISPLACEMENT_GRADIENT, gradient_j);
+          hourglass_t = hourglass_tension(along, rsq + h_sq_eps, nb[PACK_HOURGLASS_MODULUS][k],
+                                          rho_i, nb[PACK_RHO][k]);
         }
         if (STABILISED) fn = artificial_stress_factor(w * inv_w_spacing, exponent) - offset;
         double t[3][3];
         if (CRACK) {
           // near a crack each pair carries the weights of sph_crack.h: w_ij for the stress
           // of i, w_ji for that of j, 1 - max(c_i, c_j, crossing) for the artificial
-          // stress; 1 out of the crack zone
+          // stress; 1 out of the crack zone.  The weights are computed for every pair and
+          // selected after, so that the loop has no branch.
           const double to_j[3] = {-del[0], -del[1], DIM == 3 ? -del[2] : 0.0};
-          const bool cut_pair = cracked_i && zone[j] > 0.0;
-          const double crossing =
-              crossing_cut(field + NCRACK_FIELD * i, field[NCRACK_FIELD * i + CRACK_LARGEST],
-                           field + NCRACK_FIELD * j, field[NCRACK_FIELD * j + CRACK_LARGEST], to_j);
-          const double share_i =
-              cut_pair ? pair_weight(through * cut[i], cut[j], crossing) : 1.0;
-          const double share_j =
-              cut_pair ? pair_weight(through * cut[j], cut[i], crossing) : 1.0;
-          const double share_stabilised = cut_pair ? 1.0 - max3(cut[i], cut[j], crossing) : 1.0;
+          const bool cut_pair = nb[PACK_CUT_PAIR][k] > 0.0;
+          const double cut_j = nb[PACK_CUT][k];
+          double field_j[NCRACK_FIELD];
+          unpack<NCRACK_FIELD>(nb, PACK_CRACK_FIELD, k, field_j);
+          const double crossing = crossing_cut(field_i, field_i[CRACK_LARGEST], field_j,
+                                               field_j[CRACK_LARGEST], to_j);
+          const double weight_i = pair_weight(through * cut_i, cut_j, crossing);
+          const double weight_j = pair_weight(through * cut_j, cut_i, crossing);
+          const double weight_stabilised = 1.0 - max3(cut_i, cut_j, crossing);
+          const double share_i = cut_pair ? weight_i : 1.0;
+          const double share_j = cut_pair ? weight_j : 1.0;
+          const double share_stabilised = cut_pair ? weight_stabilised : 1.0;
           // the opening of a crack is no hourglass mode: the control takes the
           // stabilisation's share, none across a crack
           const double viscous = HOURGLASS ? pi_ab - share_stabilised * hourglass_t : pi_ab;
@@ -1352,7 +1416,7 @@ void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_contex
                                                    t);
         }
         // force on i: m_i m_j T grad_i W_ij with grad_i W_ij = gw del
-        const double scale = use ? mass_i * rmass[j] * gw : 0.0;
+        const double scale = nb[PACK_MASSES][k] * gw;
         for (int a = 0; a < DIM; a++) {
           double sum = 0.0;
           for (int b = 0; b < DIM; b++) sum += t[a][b] * del[b];
@@ -1370,16 +1434,6 @@ void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_contex
                      DIM == 3 ? out[2][k] : 0.0, xi[0] - xf[3 * j], xi[1] - xf[3 * j + 1],
                      DIM == 3 ? xi[2] - xf[3 * j + 2] : 0.0);
       }
-      if (special)
-        for (int k = 0; k < nblock; k++) {
-          const int j = js[k];
-          const double delx = xi[0] - xf[3 * j], dely = xi[1] - xf[3 * j + 1];
-          const double delz = DIM == 3 ? xi[2] - xf[3 * j + 2] : 0.0;
-          const double rsq = delx * delx + dely * dely + delz * delz;
-          if (!(rsq < cutoff_sq)) continue;
-          if ((mask_i | mask[j]) & walls_present)
-            wall_force_pair(i, j, rsq, delx, dely, delz, f, tally_context);
-        }
     }
     for (int a = 0; a < DIM; a++) f[i][a] += fi[a];
   }

@@ -55,17 +55,19 @@ namespace SPHSoil {
   inline double crossing_cut(const double ga[3], double ma, const double gb[3], double mb,
                              const double del[3])
   {
-    // branch-free, so that it runs in the SIMD lanes of the force pass
+    // branch-free, so that it runs in the SIMD lanes of the force pass: & rather than &&,
+    // since a comparison evaluated under a condition could trap (-ftrapping-math), which
+    // keeps the loop from being if-converted
     const double along_a = ga[0] * del[0] + ga[1] * del[1] + ga[2] * del[2];
     const double along_b = gb[0] * del[0] + gb[1] * del[1] + gb[2] * del[2];
     const double del_sq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
     const double ga_sq = ga[0] * ga[0] + ga[1] * ga[1] + ga[2] * ga[2];
     const double gb_sq = gb[0] * gb[0] + gb[1] * gb[1] + gb[2] * gb[2];
     constexpr double cos_sq = CROSSING_COSINE * CROSSING_COSINE;
-    const bool towards = along_a > 0.0 && along_b < 0.0;
-    const bool aligned = !(along_a * along_a < cos_sq * ga_sq * del_sq) &&
+    const bool towards = (along_a > 0.0) & (along_b < 0.0);
+    const bool aligned = !(along_a * along_a < cos_sq * ga_sq * del_sq) &
         !(along_b * along_b < cos_sq * gb_sq * del_sq);
-    return towards && aligned ? (ma < mb ? ma : mb) : 0.0;
+    return towards & aligned ? (ma < mb ? ma : mb) : 0.0;
   }
 
   // w_ab: the weight with which particle a sees b, of cut cut_other, across a crossing

@@ -82,10 +82,22 @@ namespace SPHSoil {
     return tensile;
   }
 
-  // f_ab^n = (W(r_ab) / W(dp))^n for an integer exponent n >= 1
+  // the largest exponent pair sph/solid accepts, and the bits it takes
+  constexpr int MAX_STRESS_EXPONENT = 16, STRESS_EXPONENT_BITS = 5;
+  static_assert(MAX_STRESS_EXPONENT < (1 << STRESS_EXPONENT_BITS), "the exponent fits its bits");
+
+  // f_ab^n = (W(r_ab) / W(dp))^n for an integer exponent 1 <= n <= MAX_STRESS_EXPONENT, by
+  // squaring over a fixed number of bits with selects: a loop whose trip count hangs on n
+  // (MathSpecial::powint) keeps the force pass's pair loop from vectorising.  The products
+  // are powint's, so the result is too, bit for bit.
   inline double artificial_stress_factor(double kernel_ratio, int exponent)
   {
-    return MathSpecial::powint(kernel_ratio, exponent);
+    double result = 1.0, power = kernel_ratio;
+    for (int bit = 0; bit < STRESS_EXPONENT_BITS; bit++) {
+      result *= (exponent >> bit) & 1 ? power : 1.0;
+      power *= power;
+    }
+    return result;
   }
 
   // On a regular lattice a smooth stress field makes the pair term f^n (R_a + R_b) act like an

@@ -76,6 +76,21 @@ TEST(ArtificialStress, PairFactorPowers)
   EXPECT_DOUBLE_EQ(artificial_stress_factor(0.5, 1), 0.5);
 }
 
+// the branch-free square-and-multiply is LAMMPS's MathSpecial::powint bit for bit, for every
+// exponent the pair style takes, and std::pow to the rounding of its few products
+TEST(ArtificialStress, PairFactorForEveryAllowedExponent)
+{
+  for (int n = 1; n <= MAX_STRESS_EXPONENT; n++) {
+    EXPECT_EQ(artificial_stress_factor(0.5, n), std::ldexp(1.0, -n)) << "n = " << n;
+    for (double ratio : {0.0, 0.3, 0.77, 1.0, 1.3}) {
+      EXPECT_EQ(artificial_stress_factor(ratio, n), LAMMPS_NS::MathSpecial::powint(ratio, n))
+          << "ratio " << ratio << ", n = " << n;
+      EXPECT_NEAR(artificial_stress_factor(ratio, n), std::pow(ratio, n),
+                  1e-15 * std::pow(ratio, n)) << "ratio " << ratio << ", n = " << n;
+    }
+  }
+}
+
 TEST(ArtificialStress, LatticeMeanOfThePairFactor)
 {
   // kappa = sum_b f^n x^2 (-W'/r) / sum_b x^2 (-W'/r) on the simple cubic lattice, summed here
