@@ -1261,7 +1261,7 @@ double PairSPHSolid::kinetic_over_strain_energy(int groupbit, double moving,
 template <int DIM, int NEWTON, int TALLY, int VISCOUS, int STABILISED, int CRACK, int HOURGLASS>
 void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_context)
 {
-  // flat views of LAMMPS's contiguous per-atom arrays, for gathers in the SIMD loop
+  // flat views of LAMMPS's contiguous per-atom arrays, read by the packing loop
   const double *xf = atom->x[0];
   const double *vf = atom->v[0];
   const double *rho = atom->rho;
