@@ -245,9 +245,9 @@ void PairSPHSolid::settings(int narg, char **arg)
         if (!(stress_epsilon > 0.0 && stress_epsilon <= 1.0))
           error->all(FLERR, "Pair style sph/solid: artificial_stress epsilon {} must lie in (0, 1]",
                      arg[iarg + 1]);
-        if (stress_exponent < 1 || stress_exponent > 16)
-          error->all(FLERR, "Pair style sph/solid: artificial_stress exponent {} must be 1 to 16",
-                     arg[iarg + 2]);
+        if (stress_exponent < 1 || stress_exponent > MAX_STRESS_EXPONENT)
+          error->all(FLERR, "Pair style sph/solid: artificial_stress exponent {} must be 1 to {}",
+                     arg[iarg + 2], MAX_STRESS_EXPONENT);
         iarg += 3;
         if (iarg < narg && strcmp(arg[iarg], "gray") == 0) {
           stress_form = GRAY;
@@ -1431,8 +1431,8 @@ void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_contex
           for (int a = 0; a < DIM; a++) f[j][a] -= out[a][k];
         if (TALLY)
           tally_pair(tally_context, i, j, nlocal, NEWTON, out[0][k], out[1][k],
-                     DIM == 3 ? out[2][k] : 0.0, xi[0] - xf[3 * j], xi[1] - xf[3 * j + 1],
-                     DIM == 3 ? xi[2] - xf[3 * j + 2] : 0.0);
+                     DIM == 3 ? out[2][k] : 0.0, nb[PACK_DEL][k], nb[PACK_DEL + 1][k],
+                     DIM == 3 ? nb[PACK_DEL + 2][k] : 0.0);
       }
     }
     for (int a = 0; a < DIM; a++) f[i][a] += fi[a];
