@@ -116,11 +116,13 @@ ComputeSPHCracks::ComputeSPHCracks(LAMMPS *lmp, int narg, char **arg) :
   size_vector = NVALUES;
   extvector = 0;
   vector = new double[NVALUES];
-  // one row per possible crack (at most one in two columns); size_array_rows is fixed at
-  // init, when the layer is known
+  // one row per possible crack (at most one in two columns); the count is known only at
+  // init, when the layer is, so it is declared variable: fix ave/time then reads it from
+  // lock_length() at each output instead of keeping the value it saw when it was defined
   array_flag = 1;
   size_array_cols = PER_CRACK;
   size_array_rows = 1;
+  size_array_rows_variable = 1;
   extarray = 0;
   array = nullptr;
   // per atom: the share of its strength each particle has lost (1: a crack open through it)

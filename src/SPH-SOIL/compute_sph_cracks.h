@@ -27,6 +27,7 @@ class ComputeSPHCracks : public Compute {
   void compute_vector() override;
   void compute_array() override;
   void compute_peratom() override;
+  int lock_length() override { return size_array_rows; }
   double memory_usage() override;
 
  private:

@@ -22,26 +22,28 @@ fix integrate all sph/solid
 {extra}
 compute cracks all sph/cracks {keywords}
 thermo_style custom step c_cracks[*]
+{outputs}
 """
 
 ROWS = 8    # particles through the thickness
 
 
 def measure(dim, columns_and_depths, debonded_columns=(), keywords="", cells=(), extra="",
-            damage_value=1.0, fix_cracked=False):
+            damage_value=1.0, fix_cracked=False, outputs=""):
     """Cracks of given depths (rows from the top) in given columns of a 40-column layer,
     columns whose bottom row is cracked, and single cells (column, row from the top), all
     given the damage damage_value; returns the compute's vector and array, and with
     fix_cracked the cracked particles that fix sph/damage "damage" of extra counts and the
-    compute's per-atom share of strength lost of the particles given damage."""
+    compute's per-atom share of strength lost of the particles given damage; outputs: commands
+    after the compute."""
     from lammps import lammps
     lmp = lammps(cmdargs=["-screen", "none", "-log", "none", "-nocite"])
     if dim == 2:
         text = LAYER.format(dim=2, zb="p", lattice="sq", oz=0.0, ny=ROWS, zrange="-0.5 0.5",
-                            mass=1330e-6, keywords=keywords, extra=extra)
+                            mass=1330e-6, keywords=keywords, extra=extra, outputs=outputs)
     else:
         text = LAYER.format(dim=3, zb="s", lattice="sc", oz=0.5, ny=5, zrange=f"0 {ROWS}",
-                            mass=1330e-9, keywords=keywords, extra=extra)
+                            mass=1330e-9, keywords=keywords, extra=extra, outputs=outputs)
     lmp.commands_string(text)
     n = lmp.extract_global("nlocal")
     x = lmp.numpy.extract_atom("x", nelem=n, dim=3)
@@ -88,6 +90,24 @@ def test_known_cracks_are_counted_exactly(dim):
     assert np.allclose(array[:3, 1], [1.0, 3 / ROWS, 1.0])
     assert np.array_equal(array[:3, 2], [1.0, 0.0, 1.0])
     assert np.all(array[3:] == 0.0)
+
+
+def test_fix_ave_time_writes_every_crack_position(tmp_path):
+    """The doc's recipe for the cracks' positions: fix ave/time, mode vector, gets the array's
+    rows as the compute knows them once the layer is, not the one row it declares before."""
+    out = tmp_path / "positions.txt"
+    cracks = [(10, ROWS), (25, 3), (32, ROWS), (33, ROWS)]
+    measure(2, cracks, outputs="fix positions all ave/time 1 1 1 c_cracks[1] c_cracks[2] "
+                               f"c_cracks[3] mode vector file {out}")
+    lines = [line.split() for line in open(out) if not line.startswith("#")]
+    step, nrows = int(lines[0][0]), int(lines[0][1])
+    rows = np.array(lines[1:1 + nrows], dtype=float)
+    assert step == 0
+    assert nrows == 40 // 2 + 1                      # at most one crack in two columns, plus one
+    assert np.allclose(rows[:3, 1], np.array([10.5, 25.5, 33.0]) * 1e-3, rtol=1e-12)
+    assert np.allclose(rows[:3, 2], [1.0, 3 / ROWS, 1.0])
+    assert np.array_equal(rows[:3, 3], [1.0, 0.0, 1.0])
+    assert np.all(rows[3:, 1:] == 0.0)
 
 
 def test_cracks_at_the_ends_do_not_split_the_layer():
