@@ -39,6 +39,12 @@ constexpr double CONTACT_DEPTH = 0.75;
 // the interface's default stiffness per unit area is 2 G / dp, the shear stiffness of the
 // half spacing of soil between the first row and the plane
 constexpr double DEFAULT_STIFFNESS_FACTOR = 2.0;
+// no particle of the material comes nearer the plane than this many spacings: half of the
+// first row's dp/2, so that an intact layer, which the virtual particles hold at its place,
+// never reaches it; the penalty's stiffness per unit area, 2 M / dp with M the P-wave
+// modulus, is the normal stiffness of that half spacing of soil, stable at the CFL step
+constexpr double CONTACT_GAP = 0.25;
+constexpr double CONTACT_STIFFNESS_FACTOR = 2.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -128,7 +134,7 @@ FixSPHWall::~FixSPHWall()
 
 int FixSPHWall::setmask()
 {
-  return INITIAL_INTEGRATE | (slips() ? POST_FORCE : 0);
+  return INITIAL_INTEGRATE | POST_FORCE;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -186,9 +192,12 @@ void FixSPHWall::init()
     error->warning(FLERR, "Fix sph/wall {}: virtual layers reach {:.4g} below the plane, less "
                    "than 3/4 of the kernel support {:.4g}", id, all_deepest, support);
 
+  const auto *pair = dynamic_cast<PairSPHSolid *>(force->pair_match("^sph/solid", 0));
+  spacing = pair->particle_spacing();
+  contact_stiffness.assign(atom->ntypes + 1, 0.0);
+  for (int t = 1; t <= atom->ntypes; t++)
+    contact_stiffness[t] = CONTACT_STIFFNESS_FACTOR * pair->material(t).p_wave_modulus() / spacing;
   if (slips()) {
-    const auto *pair = dynamic_cast<PairSPHSolid *>(force->pair_match("^sph/solid", 0));
-    spacing = pair->particle_spacing();
     stiffness.assign(atom->ntypes + 1, stiffness_given);
     if (!(stiffness_given > 0.0))
       for (int t = 1; t <= atom->ntypes; t++)
@@ -201,7 +210,7 @@ void FixSPHWall::init()
 void FixSPHWall::setup(int vflag)
 {
   hold_virtual_particles();
-  if (slips()) post_force(vflag);
+  post_force(vflag);
 }
 
 /* ----------------------------------------------------------------------
@@ -225,6 +234,7 @@ void FixSPHWall::initial_integrate(int /*vflag*/)
 }
 
 /* ----------------------------------------------------------------------
+   the plane's push on particles of the material within the contact gap, and
    the interface's traction on the particles on it (sph_wall.h): each is held
    to its anchor, set where it first touched the plane, up to tau
 ------------------------------------------------------------------------- */
@@ -239,11 +249,18 @@ void FixSPHWall::post_force(int /*vflag*/)
   const int *mask = atom->mask;
   const imageint *image = atom->image;
   const double contact = CONTACT_DEPTH * spacing, inv_spacing = 1.0 / spacing;
+  const double gap = CONTACT_GAP * spacing;
   double held = 0.0, slipping = 0.0, traction_sum = 0.0;
 
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & material_groupbits)) continue;
-    if (!(distance_inside(x[i]) < contact)) {
+    const double distance = distance_inside(x[i]);
+    // the particle's share of the plane: its volume over the spacing
+    const double area = rmass[i] / rho[i] * inv_spacing;
+    f[i][axis] +=
+        side * area * SPHSoil::contact_pressure(distance, gap, contact_stiffness[type[i]]);
+    if (!slips()) continue;
+    if (!(distance < contact)) {
       release_anchors(i, i + 1);    // lifted off: it lets go
       continue;
     }
@@ -260,8 +277,6 @@ void FixSPHWall::post_force(int /*vflag*/)
       for (int k = 0; k < domain->dimension; k++)
         if (k != axis) held_at[k] = unwrapped[k] - offset[k];
     }
-    // the particle's share of the plane: its volume over the spacing
-    const double area = rmass[i] / rho[i] * inv_spacing;
     for (int k = 0; k < 3; k++) f[i][k] += area * traction[k];
     held += 1.0;
     traction_sum += sqrt(traction[0] * traction[0] + traction[1] * traction[1] +

@@ -63,6 +63,7 @@ class FixSPHWall : public Fix {
   double interface_shear;
   double stiffness_given;          // k of the shear_stiffness keyword, 0: 2 G / dp
   std::vector<double> stiffness;   // per type, k of the interface (pressure / length)
+  std::vector<double> contact_stiffness;   // per type, the plane's normal penalty
   double spacing;                  // dp of pair sph/solid
   int material_groupbits;          // the particles the interface can hold
   double **anchor;                 // per atom, where the interface holds it (NaN: nowhere)

@@ -49,6 +49,16 @@ namespace SPHSoil {
     return true;
   }
 
+  // No particle of the material crosses the plane: one nearer to it than the contact gap is
+  // pushed back along the normal by a penalty of stiffness k per unit area.  The virtual
+  // particles alone cannot do it for a particle that carries no stress (fully cracked, cut
+  // from its neighbours), which gravity would otherwise pull through the wall.  Returns the
+  // pressure, 0 outside the gap.
+  inline double contact_pressure(double distance, double gap, double stiffness)
+  {
+    return distance < gap ? stiffness * (gap - distance) : 0.0;
+  }
+
 }    // namespace SPHSoil
 }    // namespace LAMMPS_NS
 

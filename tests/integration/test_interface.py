@@ -128,3 +128,64 @@ def test_mould_stress_builds_up_at_tau_over_h(lmp_run):
           f"{tau * length / (2 * h):.0f}")
     assert slope == pytest.approx(tau / h, rel=0.10)
     assert mean.max() == pytest.approx(tau * length / (2 * h), rel=0.10)
+
+
+
+@pytest.mark.parametrize("dimension, tau", [(2, 0.0), (3, 0.0), (3, TAU)])
+def test_a_particle_that_carries_no_stress_rests_on_the_plane(lmp_run, dimension, tau):
+    """A particle that no pair reaches (as a fully cracked one cut from its neighbours in a
+    crack), falling onto the base under gravity, is stopped by the plane's contact instead of
+    passing through it, and rests where the penalty 2 M / dp of the quarter-spacing gap
+    carries its weight: dp / 4 - rho g dp^2 / (2 M) above the plane; on a bonded and on a
+    slipping base."""
+    g, youngs, poisson = 9.81, 4.0e6, 0.2
+    bulk = youngs / (3 * (1 - 2 * poisson))
+    shear = youngs / (2 * (1 + poisson))
+    sag = RHO * g * DX ** 2 / (2 * (bulk + 4 * shear / 3))
+    if dimension == 2:
+        lattice, normal, boundary = "sq", "y", "s s p"
+        box, base = "-0.003 0.003 -0.003 0.001 -0.0005 0.0005", "INF INF -0.003 0.0 INF INF"
+        start, down = "0.0005 0.0006 0.0", "0 -1 0"
+    else:
+        lattice, normal, boundary = "sc", "z", "s s s"
+        box, base = "-0.003 0.003 -0.003 0.003 -0.003 0.001", "INF INF INF INF -0.003 0.0"
+        start, down = "0.0005 0.0005 0.0006", "0 0 -1"
+    slip = f" shear_strength {tau}" if tau > 0 else ""
+    up = "y" if dimension == 2 else "z"
+    lmp_run.script(f"""
+units           si
+dimension       {dimension}
+atom_style      sph/solid
+atom_modify     map array
+comm_modify     vel yes
+boundary        {boundary}
+lattice         {lattice} {DX} origin 0.5 0.5 {0.0 if dimension == 2 else 0.5}
+region          box block {box} units box
+create_box      2 box
+region          base block {base} units box
+create_atoms    2 region base
+create_atoms    1 single {start} units box
+group           soil type 1
+group           base type 2
+set             group all mass {RHO * DX ** dimension}
+set             group all sph/rho {RHO}
+pair_style      sph/solid {DX}
+neighbor        {0.3 * DX} bin
+neigh_modify    every 1 delay 0 check yes exclude type 1 2 exclude type 2 2
+pair_coeff      * * {youngs} {poisson} {RHO}
+fix             integrate soil sph/solid
+fix             base base sph/wall {normal}lo 0.0{slip}
+fix             weight soil gravity {g} vector {down}
+fix             damp soil viscous {RHO * DX ** dimension / 2e-3}
+timestep        $(0.9*f_integrate)
+variable        height equal xcm(soil,{up})
+thermo_style    custom step time v_height
+thermo_modify   format float %.15g
+thermo          1000
+run             12000
+""", name="in.contact")
+    height = thermo_runs(lmp_run.workdir / "log.lammps")[-1]["v_height"]
+    print(f"{dimension}D, tau {tau}: lowest {height.min():.9e} m, rests {DX / 4 - height[-1]:.5e} m "
+          f"into the gap, expected {sag:.5e} m")
+    assert height.min() > 0.0
+    assert DX / 4 - height[-1] == pytest.approx(sag, rel=0.01)

@@ -48,3 +48,18 @@ TEST(InterfaceTraction, SlipsAtTheStrengthAlongTheOffset)
   double again[3];
   EXPECT_FALSE(interface_traction(offset, 1e8, 1000.0 * (1 + 1e-12), again));
 }
+
+using LAMMPS_NS::SPHSoil::contact_pressure;
+
+TEST(ContactPressure, NoneOutsideTheGap)
+{
+  EXPECT_EQ(contact_pressure(0.5e-3, 0.25e-3, 1e10), 0.0);
+  EXPECT_EQ(contact_pressure(0.25e-3, 0.25e-3, 1e10), 0.0);
+}
+
+TEST(ContactPressure, LinearInTheGapAndBehindThePlane)
+{
+  EXPECT_DOUBLE_EQ(contact_pressure(0.15e-3, 0.25e-3, 1e10), 1e6);
+  EXPECT_DOUBLE_EQ(contact_pressure(0.0, 0.25e-3, 1e10), 2.5e6);
+  EXPECT_DOUBLE_EQ(contact_pressure(-0.1e-3, 0.25e-3, 1e10), 3.5e6);
+}
