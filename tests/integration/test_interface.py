@@ -11,9 +11,25 @@ from conftest import EXAMPLES
 from sphsoil.lammps_output import last_frame, thermo_runs
 
 RHO, TAU = 1330.0, 100.0
+YOUNGS, POISSON = 4.0e6, 0.2
 LENGTH, WIDTH, HEIGHT, DX = 0.02, 0.004, 0.004, 1e-3
 # the acceleration the interface can just hold: tau A = M a, with M = rho A h
 HOLD = TAU / (RHO * HEIGHT)
+
+
+def preamble(dimension, boundary, lattice, box):
+    """The set-up every input here starts with: SI units, the box on a lattice of DX."""
+    return f"""
+units           si
+dimension       {dimension}
+atom_style      sph/solid
+atom_modify     map array
+comm_modify     vel yes
+boundary        {boundary}
+lattice         {lattice} {DX} origin 0.5 0.5 {0.0 if dimension == 2 else 0.5}
+region          box block {box} units box
+create_box      2 box
+"""
 
 
 def block(dimension, push, direction):
@@ -31,17 +47,7 @@ def block(dimension, push, direction):
         soil = f"0 {LENGTH} 0 {WIDTH} 0 {HEIGHT}"
         base = f"{-margin} {LENGTH + margin} {-margin} {WIDTH + margin} {-below} 0.0"
         boundary, volume = "s s s", DX ** 3
-    return f"""
-units           si
-dimension       {dimension}
-atom_style      sph/solid
-atom_modify     map array
-comm_modify     vel yes
-boundary        {boundary}
-lattice         {lattice} {DX} origin 0.5 0.5 {0.0 if dimension == 2 else 0.5}
-region          box block {box} units box
-create_box      2 box
-region          soil block {soil} units box
+    return preamble(dimension, boundary, lattice, box) + f"""region          soil block {soil} units box
 region          base block {base} units box
 create_atoms    1 region soil
 create_atoms    2 region base
@@ -52,7 +58,7 @@ set             group all sph/rho {RHO}
 pair_style      sph/solid {DX}
 neighbor        {0.3 * DX} bin
 neigh_modify    every 1 delay 0 check yes
-pair_coeff      * * 4.0e6 0.2 {RHO}
+pair_coeff      * * {YOUNGS} {POISSON} {RHO}
 neigh_modify    exclude group base base
 fix             integrate soil sph/solid
 fix             base base sph/wall {normal}lo 0.0 shear_strength {TAU}
@@ -130,7 +136,6 @@ def test_mould_stress_builds_up_at_tau_over_h(lmp_run):
     assert mean.max() == pytest.approx(tau * length / (2 * h), rel=0.10)
 
 
-
 @pytest.mark.parametrize("dimension, tau", [(2, 0.0), (3, 0.0), (3, TAU)])
 def test_a_particle_that_carries_no_stress_rests_on_the_plane(lmp_run, dimension, tau):
     """A particle that no pair reaches (as a fully cracked one cut from its neighbours in a
@@ -138,9 +143,9 @@ def test_a_particle_that_carries_no_stress_rests_on_the_plane(lmp_run, dimension
     passing through it, and rests where the penalty 2 M / dp of the quarter-spacing gap
     carries its weight: dp / 4 - rho g dp^2 / (2 M) above the plane; on a bonded and on a
     slipping base."""
-    g, youngs, poisson = 9.81, 4.0e6, 0.2
-    bulk = youngs / (3 * (1 - 2 * poisson))
-    shear = youngs / (2 * (1 + poisson))
+    g = 9.81
+    bulk = YOUNGS / (3 * (1 - 2 * POISSON))
+    shear = YOUNGS / (2 * (1 + POISSON))
     sag = RHO * g * DX ** 2 / (2 * (bulk + 4 * shear / 3))
     if dimension == 2:
         lattice, normal, boundary = "sq", "y", "s s p"
@@ -151,18 +156,7 @@ def test_a_particle_that_carries_no_stress_rests_on_the_plane(lmp_run, dimension
         box, base = "-0.003 0.003 -0.003 0.003 -0.003 0.001", "INF INF INF INF -0.003 0.0"
         start, down = "0.0005 0.0005 0.0006", "0 0 -1"
     slip = f" shear_strength {tau}" if tau > 0 else ""
-    up = "y" if dimension == 2 else "z"
-    lmp_run.script(f"""
-units           si
-dimension       {dimension}
-atom_style      sph/solid
-atom_modify     map array
-comm_modify     vel yes
-boundary        {boundary}
-lattice         {lattice} {DX} origin 0.5 0.5 {0.0 if dimension == 2 else 0.5}
-region          box block {box} units box
-create_box      2 box
-region          base block {base} units box
+    lmp_run.script(preamble(dimension, boundary, lattice, box) + f"""region          base block {base} units box
 create_atoms    2 region base
 create_atoms    1 single {start} units box
 group           soil type 1
@@ -172,13 +166,13 @@ set             group all sph/rho {RHO}
 pair_style      sph/solid {DX}
 neighbor        {0.3 * DX} bin
 neigh_modify    every 1 delay 0 check yes exclude type 1 2 exclude type 2 2
-pair_coeff      * * {youngs} {poisson} {RHO}
+pair_coeff      * * {YOUNGS} {POISSON} {RHO}
 fix             integrate soil sph/solid
 fix             base base sph/wall {normal}lo 0.0{slip}
 fix             weight soil gravity {g} vector {down}
 fix             damp soil viscous {RHO * DX ** dimension / 2e-3}
 timestep        $(0.9*f_integrate)
-variable        height equal xcm(soil,{up})
+variable        height equal xcm(soil,{normal})
 thermo_style    custom step time v_height
 thermo_modify   format float %.15g
 thermo          1000
