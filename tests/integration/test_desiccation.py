@@ -1,11 +1,13 @@
 """Tensile damage, shrinkage loading and virtual-particle walls: the bonded layer against
 its analytic state, first damage, a bar broken in tension, and the paper's moulds."""
 
+import re
+
 import numpy as np
 import pytest
 
 from conftest import EXAMPLES, lammps_error
-from sphsoil.lammps_output import last_frame, thermo_runs
+from sphsoil.lammps_output import last_crack_positions, last_frame, thermo_runs
 
 E, NU, SIGMA_T = 4.0e6, 0.2, 4.0e3    # the paper's soil (Table 1)
 LAYER = EXAMPLES / "layer" / "in.layer"
@@ -70,7 +72,7 @@ MOULD_TEST = {"ramp": 0.02, "settle": 0.005, "strain": 0.02, "images": "no", "pr
 
 # what -var procedure paper stands for, given one by one
 PAPER_PROCEDURE = {"model": "brittle", "control": 0, "damping": 0, "gravity": "no", "tau": 0,
-                   "hourglass": 0}
+                   "hourglass": 0, "rest": 0}
 
 
 def test_paper_procedure_is_its_settings(lmp_run):
@@ -88,7 +90,7 @@ def test_paper_procedure_is_its_settings(lmp_run):
     executed = [line.split() for line in runs["switch"][2].splitlines()
                 if line.startswith(("fix", "pair_style")) and "$" not in line]
     assert ["sph/damage", "model", "brittle"] in [words[3:6] for words in executed]
-    assert not any({"shear_strength", "gravity", "viscous", "control"} & set(words)
+    assert not any({"shear_strength", "gravity", "viscous", "control", "halt"} & set(words)
                    for words in executed)
     assert ["pair_style", "sph/solid", "0.001", "hourglass", "0"] in executed
     assert runs["switch"][:2] == runs["settings"][:2]
@@ -203,3 +205,58 @@ def test_base_holds_on_an_interface_that_slips(lmp_run):
         assert d[first:, 10].max() < 0.01
     counts = [d[-1, 2] for d in series.values()]
     assert abs(counts[0] - counts[1]) <= 1
+
+
+def test_strength_field_places_the_cracks_whatever_the_rate(lmp_run):
+    """On a Weibull field of strength (modulus 10, seed 1) the coarse 2D mould on 1000 Pa
+    cracks at the same places under two ramps a factor 4 apart: the same count, each crack
+    within one spacing of its place under the other ramp.  On the uniform field the same two
+    ramps give 4 and 6 cracks (doc/desiccation.md): its cracks start together on a plateau
+    of equal stress, and the rate picks how many."""
+    positions = {}
+    for ramp in (0.05, 0.2):
+        folder = lmp_run.workdir / f"ramp{ramp}"
+        folder.mkdir()
+        lmp_run(MOULD_2D, variables={"dx": 1e-3, "tau": 1000, "ramp": ramp, "weibull": 10,
+                                     "seed": 1, "images": "no", "dumps": "no", "out": folder},
+                log=f"{folder}/log.lammps")
+        positions[ramp] = np.sort(last_crack_positions(folder / "crack_positions.dat")[:, 0])
+        print(f"ramp {ramp} s: cracks at {np.round(1e3 * positions[ramp], 2)} mm")
+    assert len(positions[0.05]) >= 3
+    assert len(positions[0.05]) == len(positions[0.2])
+    np.testing.assert_allclose(positions[0.05], positions[0.2], atol=1e-3)
+
+
+def test_settling_ends_once_the_layer_is_at_rest(lmp_run):
+    """The coarse 2D mould settles only until its kinetic energy falls below rest = 1e-3
+    times its strain energy (the default): the settling halts at the first record of
+    cracks.dat that finds it at rest, well before its 0.01 s are out, and ends with the cracks
+    and debonded length of the full settling (rest 0), which changes nothing measured."""
+    runs = {}
+    for name, settings in (("halted", {}), ("full", {"rest": 0})):
+        folder = lmp_run.workdir / name
+        folder.mkdir()
+        output = lmp_run(MOULD_2D, variables={"dx": 1e-3, "images": "no", "dumps": "no",
+                                              "out": folder, **settings},
+                         log=f"{folder}/log.lammps")
+        settling = thermo_runs(folder / "log.lammps")[-1]
+        runs[name] = {"record": np.loadtxt(folder / "cracks.dat"), "output": output,
+                      "end": settling["Step"][-1],
+                      "steps": settling["Step"][-1] - settling["Step"][0],
+                      "ratio": settling["KinEng"][-1] / settling["PotEng"][-1]}
+    halted, full = runs["halted"], runs["full"]
+    match = re.search(r"halt condition for fix-id at_rest met on step (\d+) with value (\S+)",
+                      halted["output"])
+    print(f"settled in {halted['steps']} steps (full settling {full['steps']}), kinetic/strain "
+          f"energy {halted['ratio']:.2e} at the halt, {full['ratio']:.2e} after the full "
+          f"settling; last records {halted['record'][-1]} and {full['record'][-1]}")
+    assert match and float(match.group(2)) < 1e-3
+    assert "at_rest" not in full["output"]
+    assert halted["steps"] < 0.5 * full["steps"]
+    assert halted["ratio"] < 1e-3
+    # the last record is the state at the halt: the shrinkage complete, the pattern settled
+    assert int(match.group(1)) == halted["end"]
+    assert halted["record"][-1, 1] == pytest.approx(0.05)
+    for column in (2, 6, 9):    # cracks, through cracks, debonded length
+        assert halted["record"][-1, column] == full["record"][-1, column]
+

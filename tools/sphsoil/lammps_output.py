@@ -60,3 +60,24 @@ def loop_times(log_path):
             if line.startswith("Loop time of"):
                 times.append(float(line.split()[3]))
     return times
+
+
+def last_crack_positions(path):
+    """The cracks of the last reading of a crack_positions.dat (fix ave/time mode vector on
+    compute sph/cracks): an array of rows (reference position, depth, through flag), one per
+    crack, in the compute's order."""
+    blocks, rows = [], None
+    with open(path) as f:
+        for line in f:
+            words = line.split()
+            if not words or words[0].startswith("#"):
+                continue
+            if len(words) == 2:    # "step rows": a new reading
+                rows = []
+                blocks.append(rows)
+            elif rows is not None:
+                rows.append([float(w) for w in words[1:]])
+    if not blocks:
+        raise ValueError(f"{path} holds no reading")
+    cracks = np.array(blocks[-1]).reshape(-1, 3)
+    return cracks[cracks[:, 1] > 0.0]
