@@ -259,4 +259,3 @@ def test_settling_ends_once_the_layer_is_at_rest(lmp_run):
     assert halted["record"][-1, 1] == pytest.approx(0.05)
     for column in (2, 6, 9):    # cracks, through cracks, debonded length
         assert halted["record"][-1, column] == full["record"][-1, column]
-
