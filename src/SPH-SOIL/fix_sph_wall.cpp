@@ -144,8 +144,8 @@ void FixSPHWall::init()
   dtv = update->dt;
   if (!atom->style_match("sph/solid"))
     error->all(FLERR, "Fix sph/wall requires atom_style sph/solid");
-  if (!force->pair_match("^sph/solid", 0))
-    error->all(FLERR, "Fix sph/wall requires pair_style sph/solid");
+  const auto *pair = dynamic_cast<PairSPHSolid *>(force->pair_match("^sph/solid", 0));
+  if (!pair) error->all(FLERR, "Fix sph/wall requires pair_style sph/solid");
 
   material_groupbits = 0;
   for (auto &fix : modify->get_fix_by_style("^sph/solid")) {
@@ -192,7 +192,6 @@ void FixSPHWall::init()
     error->warning(FLERR, "Fix sph/wall {}: virtual layers reach {:.4g} below the plane, less "
                    "than 3/4 of the kernel support {:.4g}", id, all_deepest, support);
 
-  const auto *pair = dynamic_cast<PairSPHSolid *>(force->pair_match("^sph/solid", 0));
   spacing = pair->particle_spacing();
   contact_stiffness.assign(atom->ntypes + 1, 0.0);
   for (int t = 1; t <= atom->ntypes; t++)
