@@ -231,7 +231,8 @@ def test_settling_ends_once_the_layer_is_at_rest(lmp_run):
     """The coarse 2D mould settles only until its kinetic energy falls below rest = 1e-3
     times its strain energy (the default): the settling halts at the first record of
     cracks.dat that finds it at rest, well before its 0.01 s are out, and ends with the cracks
-    and debonded length of the full settling (rest 0), which changes nothing measured."""
+    and debonded length of the full settling (rest 0), which changes nothing measured. Both
+    end on a record, so that cracks.dat's last row is the final state."""
     runs = {}
     for name, settings in (("halted", {}), ("full", {"rest": 0})):
         folder = lmp_run.workdir / name
@@ -241,7 +242,7 @@ def test_settling_ends_once_the_layer_is_at_rest(lmp_run):
                          log=f"{folder}/log.lammps")
         settling = thermo_runs(folder / "log.lammps")[-1]
         runs[name] = {"record": np.loadtxt(folder / "cracks.dat"), "output": output,
-                      "end": settling["Step"][-1],
+                      "end": settling["Step"][-1], "end_time": settling["Time"][-1],
                       "steps": settling["Step"][-1] - settling["Step"][0],
                       "ratio": settling["KinEng"][-1] / settling["PotEng"][-1]}
     halted, full = runs["halted"], runs["full"]
@@ -259,3 +260,6 @@ def test_settling_ends_once_the_layer_is_at_rest(lmp_run):
     assert halted["record"][-1, 1] == pytest.approx(0.05)
     for column in (2, 6, 9):    # cracks, through cracks, debonded length
         assert halted["record"][-1, column] == full["record"][-1, column]
+    # the full settling runs on to the next record: its last record is the final state too
+    for run in (halted, full):
+        assert run["record"][-1, 0] == pytest.approx(run["end_time"], rel=1e-7)  # thermo digits
