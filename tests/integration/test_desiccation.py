@@ -102,6 +102,13 @@ def test_unknown_procedure_is_an_error(lmp_run, mould):
     assert lammps_error(output) == f"{mould.name}: procedure papers must be quasistatic or paper"
 
 
+@pytest.mark.parametrize("mould", [MOULD_2D, MOULD_3D], ids=["2d", "3d"])
+def test_negative_strength_cell_is_an_error(lmp_run, mould):
+    output = lmp_run(mould, variables={"weibull": 10, "cell": "-1e-3"}, expect_error=True)
+    assert lammps_error(output) == (f"{mould.name}: cell -1e-3 must be a length, or 0 for one "
+                                    "strength per particle")
+
+
 def mould_2d(lmp_run, h, nprocs=1):
     lmp_run(MOULD_2D, variables=dict(MOULD_TEST, h=h), nprocs=nprocs)
     last = np.loadtxt(lmp_run.workdir / "cracks.dat")[-1]
@@ -208,9 +215,10 @@ def test_base_holds_on_an_interface_that_slips(lmp_run):
 
 
 def test_strength_field_places_the_cracks_whatever_the_rate(lmp_run):
-    """On a Weibull field of strength (modulus 10, seed 1) the coarse 2D mould on 1000 Pa
-    cracks at the same places under two ramps a factor 4 apart: the same count, each crack
-    within one spacing of its place under the other ramp.  On the uniform field the same two
+    """On a Weibull field of strength (modulus 10, seed 1, one draw per particle: cell 0,
+    the field this was first measured on) the coarse 2D mould on 1000 Pa cracks at the
+    same places under two ramps a factor 4 apart: the same count, each crack within one
+    particle spacing (1 mm) of its place under the other ramp.  On the uniform field the same two
     ramps give 4 and 6 cracks (doc/desiccation.md): its cracks start together on a plateau
     of equal stress, and the rate picks how many."""
     positions = {}
@@ -218,13 +226,43 @@ def test_strength_field_places_the_cracks_whatever_the_rate(lmp_run):
         folder = lmp_run.workdir / f"ramp{ramp}"
         folder.mkdir()
         lmp_run(MOULD_2D, variables={"dx": 1e-3, "tau": 1000, "ramp": ramp, "weibull": 10,
-                                     "seed": 1, "images": "no", "dumps": "no", "out": folder},
+                                     "seed": 1, "cell": 0, "images": "no", "dumps": "no",
+                                     "out": folder},
                 log=f"{folder}/log.lammps")
         positions[ramp] = np.sort(last_crack_positions(folder / "crack_positions.dat")[:, 0])
         print(f"ramp {ramp} s: cracks at {np.round(1e3 * positions[ramp], 2)} mm")
     assert len(positions[0.05]) >= 3
     assert len(positions[0.05]) == len(positions[0.2])
     np.testing.assert_allclose(positions[0.05], positions[0.2], atol=1e-3)
+
+
+@pytest.mark.parametrize("mould", [MOULD_2D, MOULD_3D], ids=["2d", "3d"])
+def test_strength_field_is_the_same_at_every_dx(lmp_run, mould):
+    """The Weibull field of strength (modulus 10) is drawn per cell (`-var cell`, 1 mm), not
+    per particle: the mould at dx = 0.5 mm holds the field of the mould at dx = 1 mm, each
+    particle the strength of the cell it lies in, so that halving dx refines the mechanics
+    and not the heterogeneity.  The cells' strengths follow the Weibull law of
+    median sigma_t (Kolmogorov-Smirnov distance under its 1 % critical value)."""
+    setup = mould.read_text().split("# the drying:")[0]
+    fields = {}
+    for dx in (1e-3, 0.5e-3):
+        lmp_run.script(setup + f"write_dump soil custom field{dx}.dump id x y z d_strength\n",
+                       name=f"in.field{dx}", variables={"dx": dx, "weibull": 10, "seed": 2,
+                                                        "images": "no", "dumps": "no"})
+        _, _, atoms = last_frame(lmp_run.workdir / f"field{dx}.dump")
+        cells = np.floor(np.column_stack([atoms["x"], atoms["y"], atoms["z"]]) / 1e-3)
+        fields[dx] = {tuple(cell): strength for cell, strength in zip(cells, atoms["d_strength"])}
+        dimension = 2 if mould is MOULD_2D else 3
+        assert len(fields[dx]) == round(len(atoms["x"]) * (dx / 1e-3) ** dimension)
+    coarse, fine = fields[1e-3], fields[0.5e-3]
+    assert coarse.keys() == fine.keys()
+    assert all(fine[cell] == coarse[cell] for cell in coarse)
+    strengths = np.sort(np.array(list(coarse.values())))
+    weibull = 1 - np.exp(-np.log(2) * (strengths / SIGMA_T) ** 10)
+    n = len(strengths)
+    distance = max(np.max(np.arange(1, n + 1) / n - weibull), np.max(weibull - np.arange(n) / n))
+    print(f"{n} cells, median {np.median(strengths):.0f} Pa, KS distance {distance:.3f}")
+    assert distance < 1.63 / np.sqrt(n)
 
 
 def test_settling_ends_once_the_layer_is_at_rest(lmp_run):
