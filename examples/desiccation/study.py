@@ -1,14 +1,18 @@
 #!/usr/bin/env python3
-"""Thickness and resolution study of the desiccation mould: runs h = 4, 8, 12 mm (3D or the
-2D section) at one or more particle spacings, then writes into doc/ a table and a plot of
-crack count and spacing against h for each spacing, with the crack pictures, and with more
-than one spacing a table of the same measures against dx.
+"""Thickness, resolution and rate study of the desiccation mould: runs h = 4, 8, 12 mm (3D or
+the 2D section) at one or more particle spacings and ramps, then writes into doc/ a table and
+a plot of crack count and spacing against h for each spacing and ramp, with the crack
+pictures, and with more than one spacing or ramp a table of the same measures and the
+cracks' positions against dx and ramp: a count is a result once it holds between the two
+finest spacings and the two slowest ramps.
 
     /usr/bin/python3 study.py --dim 3 --dx 1e-3 --np 2          # coarse 3D, hours
     /usr/bin/python3 study.py --dim 2 --dx 0.5e-3               # 2D section, ~20 min
     /usr/bin/python3 study.py --dim 3 --dx 0.5e-3 --np 2        # the paper's resolution, a day
     /usr/bin/python3 study.py --dim 2 --h 0.008 --dx 1e-3 0.5e-3 0.25e-3 --jobs 2
                                                    # resolution study, ~1 h on 2 cores
+    /usr/bin/python3 study.py --dim 2 --h 0.004 --dx 0.5e-3 0.25e-3 --ramp 0.05 0.2 \
+        --set tau=1000 weibull=10 --jobs 2        # dx and rate on a strength field, ~20 min
     (times under the examples' default drying, doc/desiccation.md; --set control=0.005
     law=hold hourglass=0 tau=0 for the faster drying of earlier versions)
 
@@ -29,16 +33,16 @@ HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 sys.path.insert(0, str(ROOT / "tools"))
 from sphsoil.launch import mpirun  # noqa: E402
-from sphsoil.lammps_output import dump_frames, loop_times  # noqa: E402
+from sphsoil.lammps_output import dump_frames, last_crack_positions, loop_times  # noqa: E402
 from sphsoil.pictures import layer_pictures  # noqa: E402
 
 
-def run_case(lmp, args, h, dx, folder):
+def run_case(lmp, args, h, dx, ramp, folder):
     folder.mkdir(parents=True, exist_ok=True)
     script = HERE / ("in.desiccation" if args.dim == 3 else "in.desiccation2d")
     cmd = [lmp, "-in", str(script), "-log", "log.lammps", "-screen", "none", "-nocite",
            "-var", "h", str(h), "-var", "dx", str(dx), "-var", "rule", args.rule,
-           "-var", "ramp", str(args.ramp), "-var", "settle", str(args.settle)]
+           "-var", "ramp", str(ramp), "-var", "settle", str(args.settle)]
     for setting in args.set:
         name, value = setting.split("=", 1)
         cmd += ["-var", name, value]
@@ -51,7 +55,9 @@ def run_case(lmp, args, h, dx, folder):
     last = np.loadtxt(folder / "cracks.dat")[-1]
     natoms = next(int(l.split()[1]) for l in open(folder / "log.lammps")
                   if l.startswith("Created") and "atoms" in l)
-    return {"h": h, "dx": dx, "cracks": int(last[2]), "spacing": last[3], "damaged": last[4],
+    positions = last_crack_positions(folder / "crack_positions.dat")[:, 0]
+    return {"h": h, "dx": dx, "ramp": ramp, "positions": np.sort(positions),
+            "cracks": int(last[2]), "spacing": last[3], "damaged": last[4],
             "uplift": last[5], "through": int(last[6]), "mean_gap": last[7], "spread": last[8],
             "debonded": last[9], "wall": wall, "loop": sum(loop_times(folder / "log.lammps")),
             "soil_particles": natoms}
@@ -63,7 +69,7 @@ def main():
     parser.add_argument("--dx", type=float, nargs="+", default=[1e-3])
     parser.add_argument("--h", type=float, nargs="+", default=[0.004, 0.008, 0.012])
     parser.add_argument("--rule", default="paper")
-    parser.add_argument("--ramp", type=float, default=0.05)
+    parser.add_argument("--ramp", type=float, nargs="+", default=[0.05])
     parser.add_argument("--settle", type=float, default=0.01)
     parser.add_argument("--np", type=int, default=1)
     parser.add_argument("--jobs", type=int, default=1, help="cases run at once, each on --np ranks")
@@ -77,31 +83,40 @@ def main():
     doc = pathlib.Path(args.doc)
     (doc / "images").mkdir(parents=True, exist_ok=True)
     sets = "".join(f"_{setting.replace('=', '')}" for setting in args.set)
-    tags = {dx: f"{args.dim}d_dx{dx * 1e3:g}mm_{args.rule}{sets}" for dx in args.dx}
+    # the ramp is named in the tags only when the study has several (earlier tables' names)
+    def tag(dx, ramp):
+        rate = f"_ramp{ramp:g}s" if len(args.ramp) > 1 else ""
+        return f"{args.dim}d_dx{dx * 1e3:g}mm_{args.rule}{rate}{sets}"
 
-    def case(h, dx):
-        folder = pathlib.Path(args.out) / tags[dx] / f"h{h * 1e3:g}mm"
-        print(f"running h = {h * 1e3:g} mm, dx = {dx * 1e3:g} mm in {folder} ...", flush=True)
-        result = run_case(args.lmp, args, h, dx, folder)
+    def case(h, dx, ramp):
+        folder = pathlib.Path(args.out) / tag(dx, ramp) / f"h{h * 1e3:g}mm"
+        print(f"running h = {h * 1e3:g} mm, dx = {dx * 1e3:g} mm, ramp {ramp:g} s in {folder} ...",
+              flush=True)
+        result = run_case(args.lmp, args, h, dx, ramp, folder)
         frames = list(dump_frames(folder / "soil.dump"))
-        layer_pictures(frames, args.dim, doc / "images" / f"cracks_{tags[dx]}_h{h * 1e3:g}mm.png",
-                       title=f"{args.dim}D, h = {h * 1e3:g} mm, dx = {dx * 1e3:g} mm")
+        layer_pictures(frames, args.dim,
+                       doc / "images" / f"cracks_{tag(dx, ramp)}_h{h * 1e3:g}mm.png",
+                       title=f"{args.dim}D, h = {h * 1e3:g} mm, dx = {dx * 1e3:g} mm, "
+                             f"ramp {ramp:g} s")
         print(f"  {result}", flush=True)
         return result
 
-    # the finest spacings first: they take longest
-    cases = [(h, dx) for dx in sorted(args.dx) for h in args.h]
+    # the finest spacings and slowest ramps first: they take longest
+    cases = [(h, dx, ramp) for dx in sorted(args.dx) for ramp in sorted(args.ramp, reverse=True)
+             for h in args.h]
     with ThreadPoolExecutor(args.jobs) as pool:
         results = dict(zip(cases, pool.map(lambda c: case(*c), cases)))
-    # a thickness table needs thicknesses: one h at several dx is a resolution study only
-    if len(args.h) > 1 or len(args.dx) == 1:
+    # a thickness table needs thicknesses: one h at several dx or ramps is a convergence study
+    if len(args.h) > 1 or (len(args.dx) == 1 and len(args.ramp) == 1):
         for dx in args.dx:
-            write_thickness_table(args, dx, tags[dx], [results[(h, dx)] for h in args.h], doc)
-    if len(args.dx) > 1:
-        write_resolution_table(args, sets, results, doc)
+            for ramp in args.ramp:
+                write_thickness_table(args, dx, ramp, tag(dx, ramp),
+                                      [results[(h, dx, ramp)] for h in args.h], doc)
+    if len(args.dx) > 1 or len(args.ramp) > 1:
+        write_convergence_table(args, sets, results, doc)
 
 
-def write_thickness_table(args, dx, tag, rows, doc):
+def write_thickness_table(args, dx, ramp, tag, rows, doc):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -115,7 +130,7 @@ def write_thickness_table(args, dx, tag, rows, doc):
     a2.set_xlabel("layer thickness h (mm)")
     a2.set_ylabel("mean crack spacing (mm)")
     a2.legend(fontsize=8)
-    fig.suptitle(f"{args.dim}D, dx = {dx * 1e3:g} mm, shrinkage rule {args.rule}")
+    fig.suptitle(f"{args.dim}D, dx = {dx * 1e3:g} mm, ramp {ramp:g} s, shrinkage rule {args.rule}")
     fig.tight_layout()
     plot = doc / "images" / f"trend_{tag}.png"
     fig.savefig(plot, dpi=110)
@@ -125,7 +140,7 @@ def write_thickness_table(args, dx, tag, rows, doc):
     with open(table, "w") as f:
         f.write(f"# Mould study: {args.dim}D, dx = {dx * 1e3:g} mm, rule {args.rule}\n\n")
         f.write(f"Written by `examples/desiccation/study.py --dim {args.dim} --dx {dx:g} "
-                f"--rule {args.rule} --ramp {args.ramp:g} --settle {args.settle:g} --np {args.np}"
+                f"--rule {args.rule} --ramp {ramp:g} --settle {args.settle:g} --np {args.np}"
                 + (f" --set {' '.join(args.set)}" if args.set else "") + "`.\n"
                 "Measures of `compute sph/cracks` (see doc/compute_sph_cracks.rst) at the end of "
                 "the run, 5 % shrinkage.\n\n")
@@ -144,32 +159,57 @@ def write_thickness_table(args, dx, tag, rows, doc):
     print(f"wrote {table} and {plot}")
 
 
-def write_resolution_table(args, sets, results, doc):
-    """the measures against dx for each h, and how far the two finest spacings' mean gaps
-    differ (the convergence the study is for)"""
-    table = doc / f"desiccation_{args.dim}d_resolution_{args.rule}{sets}.md"
+def write_convergence_table(args, sets, results, doc):
+    """the measures and the cracks' positions against dx and ramp for each h, and how far the
+    two finest spacings (at the slowest ramp) and the two slowest ramps (at the finest
+    spacing) differ: in count, in mean gap, and in the largest shift of a crack where the
+    counts agree (the convergence the study is for)"""
+    rate = "_ramps" if len(args.ramp) > 1 else ""
+    table = doc / f"desiccation_{args.dim}d_resolution_{args.rule}{rate}{sets}.md"
     spacings = sorted(args.dx, reverse=True)
+    ramps = sorted(args.ramp)
     with open(table, "w") as f:
-        f.write(f"# Mould study: {args.dim}D, resolution, rule {args.rule}\n\n")
+        f.write(f"# Mould study: {args.dim}D, resolution and rate, rule {args.rule}\n\n")
         f.write(f"Written by `examples/desiccation/study.py --dim {args.dim} --h "
                 f"{' '.join(f'{h:g}' for h in args.h)} --dx {' '.join(f'{dx:g}' for dx in spacings)} "
-                f"--rule {args.rule} --ramp {args.ramp:g} --settle {args.settle:g} --np {args.np}"
+                f"--rule {args.rule} --ramp {' '.join(f'{r:g}' for r in ramps)} "
+                f"--settle {args.settle:g} --np {args.np}"
                 + (f" --set {' '.join(args.set)}" if args.set else "") + "`.\n"
                 "Measures of `compute sph/cracks` at the end of the run, 5 % shrinkage.\n\n")
-        f.write("| h (mm) | dx (mm) | particles | cracks | through | mean gap (mm) | "
-                "gap spread (mm) | debonded (mm) | cracked fraction | wall time (s) |\n"
-                "|---|---|---|---|---|---|---|---|---|---|\n")
+        f.write("| h (mm) | dx (mm) | ramp (s) | particles | cracks | through | cracks at (mm) | "
+                "mean gap (mm) | gap spread (mm) | debonded (mm) | cracked fraction | "
+                "wall time (s) |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n")
         for h in args.h:
             for dx in spacings:
-                r = results[(h, dx)]
-                f.write(f"| {h * 1e3:g} | {dx * 1e3:g} | {r['soil_particles']} | {r['cracks']} | "
-                        f"{r['through']} | {r['mean_gap'] * 1e3:.2f} | {r['spread'] * 1e3:.2f} | "
-                        f"{r['debonded'] * 1e3:.1f} | {r['damaged']:.3f} | {r['wall']:.0f} |\n")
-        f.write("\nMean gap of the two finest spacings, difference over the finer one's:\n\n")
-        for h in args.h:
-            coarse, fine = (results[(h, dx)]["mean_gap"] for dx in spacings[-2:])
-            change = f"{100 * abs(coarse - fine) / fine:.0f} %" if fine > 0 else "no gap at the finer"
-            f.write(f"- h = {h * 1e3:g} mm: {coarse * 1e3:.2f} against {fine * 1e3:.2f} mm, {change}\n")
+                for ramp in ramps:
+                    r = results[(h, dx, ramp)]
+                    where = ", ".join(f"{1e3 * x:.1f}" for x in r["positions"]) or "-"
+                    f.write(f"| {h * 1e3:g} | {dx * 1e3:g} | {ramp:g} | {r['soil_particles']} | "
+                            f"{r['cracks']} | {r['through']} | {where} | "
+                            f"{r['mean_gap'] * 1e3:.2f} | {r['spread'] * 1e3:.2f} | "
+                            f"{r['debonded'] * 1e3:.1f} | {r['damaged']:.3f} | {r['wall']:.0f} |\n")
+        pairs = []
+        if len(spacings) > 1:
+            pairs.append((f"The two finest spacings, dx {spacings[-2] * 1e3:g} and "
+                          f"{spacings[-1] * 1e3:g} mm, at the slowest ramp, {ramps[-1]:g} s",
+                          [(dx, ramps[-1]) for dx in spacings[-2:]]))
+        if len(ramps) > 1:
+            pairs.append((f"The two slowest ramps, {ramps[-2]:g} and {ramps[-1]:g} s, at the "
+                          f"finest spacing, dx {spacings[-1] * 1e3:g} mm",
+                          [(spacings[-1], ramp) for ramp in ramps[-2:]]))
+        for title, (first, second) in pairs:
+            f.write(f"\n{title}:\n\n")
+            for h in args.h:
+                a, b = results[(h, *first)], results[(h, *second)]
+                line = f"- h = {h * 1e3:g} mm: {a['cracks']} and {b['cracks']} cracks"
+                if b["mean_gap"] > 0:
+                    change = abs(a["mean_gap"] - b["mean_gap"]) / b["mean_gap"]
+                    line += (f", mean gap {a['mean_gap'] * 1e3:.2f} and {b['mean_gap'] * 1e3:.2f} mm "
+                             f"({100 * change:.0f} %)")
+                if len(a["positions"]) == len(b["positions"]) and len(a["positions"]):
+                    shift = np.max(np.abs(a["positions"] - b["positions"]))
+                    line += f", the largest shift of a crack {1e3 * shift:.2f} mm"
+                f.write(line + "\n")
     print(f"wrote {table}")
 
 
