@@ -109,6 +109,35 @@ def test_negative_strength_cell_is_an_error(lmp_run, mould):
                                     "strength per particle")
 
 
+
+@pytest.mark.parametrize("mould", [MOULD_2D, MOULD_3D], ids=["2d", "3d"])
+def test_mould_length_is_an_option(lmp_run, mould):
+    """`-var length` sets the mould's length: the soil fills length x (width x) h at dx, and
+    the cells of the strength field run along all of it."""
+    length, dx, h, width = 0.2, 1e-3, 0.004, 0.02
+    setup = mould.read_text().split("# the drying:")[0]
+    lmp_run.script(setup + "write_dump soil custom soil.dump id x y z d_strength "
+                   "modify format float %.17g\n",
+                   name="in.length", variables={"length": length, "dx": dx, "weibull": 10,
+                                                "images": "no", "dumps": "no"})
+    _, _, atoms = last_frame(lmp_run.workdir / "soil.dump")
+    across = round(h / dx) * (1 if mould is MOULD_2D else round(width / dx))
+    assert len(atoms["x"]) == round(length / dx) * across
+    assert length - dx < atoms["x"].max() < length and 0 < atoms["x"].min() < dx
+    # one particle per cell at dx = cell: as many distinct strengths as particles (the
+    # hash of the cells' indices repeats past 999 cells along an edge)
+    assert len(np.unique(atoms["d_strength"])) == len(atoms["x"])
+
+
+@pytest.mark.parametrize("mould", [MOULD_2D, MOULD_3D], ids=["2d", "3d"])
+def test_bad_mould_length_is_an_error(lmp_run, mould):
+    output = lmp_run(mould, variables={"length": 0}, expect_error=True)
+    assert lammps_error(output) == f"{mould.name}: length 0 must be positive"
+    output = lmp_run(mould, variables={"length": 2, "weibull": 10}, expect_error=True)
+    assert lammps_error(output) == (f"{mould.name}: cell 1e-3 gives 1000 or more cells along an "
+                                    "edge of the mould (length 2); the strength field numbers "
+                                    "at most 999")
+
 def mould_2d(lmp_run, h, nprocs=1):
     lmp_run(MOULD_2D, variables=dict(MOULD_TEST, h=h), nprocs=nprocs)
     last = np.loadtxt(lmp_run.workdir / "cracks.dat")[-1]
