@@ -742,7 +742,7 @@ void PairSPHSolid::scan_cracks()
 void PairSPHSolid::crack_scan_loops()
 {
   clear_crack_field(0, first_pass_atoms(), crack_field);
-  scan_crack_pairs(0, list->inum, crack_field);
+  scan_crack_pairs(list->ilist, list->inum, crack_field);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -754,11 +754,11 @@ void PairSPHSolid::clear_crack_field(int from, int to, double **field)
 }
 
 /* ----------------------------------------------------------------------
-   the pairs of atoms ilist[ifrom..ito) into field: the gradient of the cut,
+   the pairs of the natoms atoms listed in atoms into field: the gradient of the cut,
    sum_b V_b (c_b - c_a) grad_a W_ab, and the largest neighbouring cut
 ------------------------------------------------------------------------- */
 
-void PairSPHSolid::scan_crack_pairs(int ifrom, int ito, double **field)
+void PairSPHSolid::scan_crack_pairs(const int *atoms, int natoms, double **field)
 {
   double **x = atom->x;
   const int nlocal = atom->nlocal;
@@ -768,12 +768,11 @@ void PairSPHSolid::scan_crack_pairs(int ifrom, int ito, double **field)
   const CubicSplineKernel w_kernel = kernel;
   const double *vol = volume;
   const double *cut = crack_cut;
-  const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
 
-  for (int ii = ifrom; ii < ito; ii++) {
-    const int i = ilist[ii];
+  for (int ii = 0; ii < natoms; ii++) {
+    const int i = atoms[ii];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     const double cut_i = cut[i];
@@ -849,7 +848,7 @@ void PairSPHSolid::correct_gradients(int from, int to)
 void PairSPHSolid::gradient_loops()
 {
   clear_first_pass(0, first_pass_atoms(), scratch, atom->drho);
-  run_gradient_pass(0, list->inum, scratch, atom->drho);
+  run_gradient_pass(list->ilist, list->inum, scratch, atom->drho);
 }
 
 /* ----------------------------------------------------------------------
@@ -873,11 +872,11 @@ void PairSPHSolid::clear_first_pass(int from, int to, double **rows, double *drh
 }
 
 /* ----------------------------------------------------------------------
-   first pass over atoms ilist[ifrom..ito), accumulating into rows and drho:
+   first pass over the natoms atoms listed in atoms, accumulating into rows and drho:
    every switch of the inner loop is a template argument
 ------------------------------------------------------------------------- */
 
-void PairSPHSolid::run_gradient_pass(int ifrom, int ito, double **rows, double *drho)
+void PairSPHSolid::run_gradient_pass(const int *atoms, int natoms, double **rows, double *drho)
 {
   const int key = (domain->dimension == 3) << 2 | (force->newton_pair != 0) << 1 |
       (correction_flag != 0);
@@ -885,11 +884,11 @@ void PairSPHSolid::run_gradient_pass(int ifrom, int ito, double **rows, double *
 #define SPH_SOIL_GRADIENT_CASE(D, N, C) \
   case (D == 3) << 2 | N << 1 | C: \
     if (hourglass_on()) { \
-      if (crack_active) gradient_pass<D, N, C, 1, 1>(ifrom, ito, rows, drho); \
-      else gradient_pass<D, N, C, 0, 1>(ifrom, ito, rows, drho); \
+      if (crack_active) gradient_pass<D, N, C, 1, 1>(atoms, natoms, rows, drho); \
+      else gradient_pass<D, N, C, 0, 1>(atoms, natoms, rows, drho); \
     } else { \
-      if (crack_active) gradient_pass<D, N, C, 1, 0>(ifrom, ito, rows, drho); \
-      else gradient_pass<D, N, C, 0, 0>(ifrom, ito, rows, drho); \
+      if (crack_active) gradient_pass<D, N, C, 1, 0>(atoms, natoms, rows, drho); \
+      else gradient_pass<D, N, C, 0, 0>(atoms, natoms, rows, drho); \
     } \
     break;
     SPH_SOIL_GRADIENT_CASE(2, 0, 0)
@@ -910,7 +909,7 @@ void PairSPHSolid::run_gradient_pass(int ifrom, int ito, double **rows, double *
 ------------------------------------------------------------------------- */
 
 template <int DIM, int NEWTON, int CORRECT, int CRACK, int HOURGLASS>
-void PairSPHSolid::gradient_pass(int ifrom, int ito, double **rows, double *drho)
+void PairSPHSolid::gradient_pass(const int *atoms, int natoms, double **rows, double *drho)
 {
   double **x = atom->x;
   double **v = atom->v;
@@ -922,7 +921,6 @@ void PairSPHSolid::gradient_pass(int ifrom, int ito, double **rows, double *drho
   const int walls_present = wall_groupbits;
   const double *vol = volume;
   const double cutoff_sq = cutoff * cutoff;
-  const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
   // moment components in Voigt order that exist in DIM dimensions
@@ -937,8 +935,8 @@ void PairSPHSolid::gradient_pass(int ifrom, int ito, double **rows, double *drho
   // the hourglass control's sums: the displacement gradient and the soil's moment matrix
   double **u = displacement;
 
-  for (int ii = ifrom; ii < ito; ii++) {
-    const int i = ilist[ii];
+  for (int ii = 0; ii < natoms; ii++) {
+    const int i = atoms[ii];
     const double *xi = x[i];
     const double *vi = v[i];
     const double volume_i = vol[i], mass_i = rmass[i];
@@ -1139,17 +1137,17 @@ void PairSPHSolid::compute(int eflag, int vflag)
 
   if (eflag_either) tally_strain_energy();
 
-  run_force_pass(0, list->inum, atom->f, nullptr);
+  run_force_pass(list->ilist, list->inum, atom->f, nullptr);
 
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
 /* ----------------------------------------------------------------------
-   force pass over atoms ilist[ifrom..ito), forces into f; every switch of
+   force pass over the natoms atoms listed in atoms, forces into f; every switch of
    the inner loop becomes a template argument: one specialised loop each
 ------------------------------------------------------------------------- */
 
-void PairSPHSolid::run_force_pass(int ifrom, int ito, double **f, void *tally_context)
+void PairSPHSolid::run_force_pass(const int *atoms, int natoms, double **f, void *tally_context)
 {
   // per-pair tallies serve the virial only (the energy is per atom, tally_strain_energy())
   const int tally = vflag_either && !vflag_fdotr;
@@ -1159,11 +1157,11 @@ void PairSPHSolid::run_force_pass(int ifrom, int ito, double **f, void *tally_co
 #define SPH_SOIL_FORCE_CASE(D, N, T, V, S) \
   case (D == 3) << 4 | N << 3 | T << 2 | V << 1 | S: \
     if (hourglass_active) { \
-      if (crack_active) force_pass<D, N, T, V, S, 1, 1>(ifrom, ito, f, tally_context); \
-      else force_pass<D, N, T, V, S, 0, 1>(ifrom, ito, f, tally_context); \
+      if (crack_active) force_pass<D, N, T, V, S, 1, 1>(atoms, natoms, f, tally_context); \
+      else force_pass<D, N, T, V, S, 0, 1>(atoms, natoms, f, tally_context); \
     } else { \
-      if (crack_active) force_pass<D, N, T, V, S, 1, 0>(ifrom, ito, f, tally_context); \
-      else force_pass<D, N, T, V, S, 0, 0>(ifrom, ito, f, tally_context); \
+      if (crack_active) force_pass<D, N, T, V, S, 1, 0>(atoms, natoms, f, tally_context); \
+      else force_pass<D, N, T, V, S, 0, 0>(atoms, natoms, f, tally_context); \
     } \
     break;
 #define SPH_SOIL_FORCE_CASES(D, N, T) \
@@ -1259,7 +1257,7 @@ double PairSPHSolid::kinetic_over_strain_energy(int groupbit, double moving,
 /* ---------------------------------------------------------------------- */
 
 template <int DIM, int NEWTON, int TALLY, int VISCOUS, int STABILISED, int CRACK, int HOURGLASS>
-void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_context)
+void PairSPHSolid::force_pass(const int *atoms, int natoms, double **f, void *tally_context)
 {
   // flat views of LAMMPS's contiguous per-atom arrays, read by the packing loop
   const double *xf = atom->x[0];
@@ -1283,12 +1281,11 @@ void PairSPHSolid::force_pass(int ifrom, int ito, double **f, void *tally_contex
   const double through = through_own_cut;
   const double *cut = crack_cut;
   const double *field = CRACK ? crack_field[0] : nullptr;
-  const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
 
-  for (int ii = ifrom; ii < ito; ii++) {
-    const int i = ilist[ii];
+  for (int ii = 0; ii < natoms; ii++) {
+    const int i = atoms[ii];
     const double xi[3] = {xf[3 * i], xf[3 * i + 1], xf[3 * i + 2]};
     const double vi[3] = {vf[3 * i], vf[3 * i + 1], vf[3 * i + 2]};
     const double *terms_i = tf + stride * i;

@@ -153,7 +153,7 @@ class PairSPHSolid : public Pair {
   void wall_force_pair(int, int, double, double, double, double, double **, void *);
   void scan_cracks();
   void clear_crack_field(int, int, double **);
-  void scan_crack_pairs(int, int, double **);
+  void scan_crack_pairs(const int *, int, double **);
   void update_crack_cuts(int, int);
   void set_defaults();
   int any_damage() const;
@@ -178,16 +178,16 @@ class PairSPHSolid : public Pair {
   virtual void tally_pair(void *, int, int, int, int, double, double, double, double, double,
                           double);
   virtual void tally_one(void *, int, double, double, double, double, double, double);
-  void run_gradient_pass(int, int, double **, double *);
+  void run_gradient_pass(const int *, int, double **, double *);
   int first_pass_atoms() const;
   void clear_first_pass(int, int, double **, double *);
-  void run_force_pass(int, int, double **, void *);
+  void run_force_pass(const int *, int, double **, void *);
   // CRACK: some particle is damaged and cracks cut pairs (crack_active); HOURGLASS: the
   // hourglass control is on and has this step's displacement gradients (hourglass_active)
   template <int DIM, int NEWTON, int CORRECT, int CRACK, int HOURGLASS>
-  void gradient_pass(int, int, double **, double *);
+  void gradient_pass(const int *, int, double **, double *);
   template <int DIM, int NEWTON, int TALLY, int VISCOUS, int STABILISED, int CRACK, int HOURGLASS>
-  void force_pass(int, int, double **, void *);
+  void force_pass(const int *, int, double **, void *);
 };
 
 }    // namespace LAMMPS_NS

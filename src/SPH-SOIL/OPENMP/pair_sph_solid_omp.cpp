@@ -3,8 +3,8 @@
    This software is distributed under the GNU General Public License v2.
 ------------------------------------------------------------------------- */
 
-// OpenMP variant of pair sph/solid (-sf omp): both passes split the neighbour list among
-// threads.  Forces go to LAMMPS's per-thread force arrays (fix omp); the first pass's sums
+// OpenMP variant of pair sph/solid (-sf omp): both passes deal the neighbour list's atoms
+// to the threads.  Forces go to LAMMPS's per-thread force arrays (fix omp); the first pass's sums
 // (velocity gradient, moment matrix, density rate) to per-thread copies reduced after it.
 // The pair loops themselves are those of pair sph/solid.
 
@@ -36,7 +36,7 @@ int this_thread()
 /* ---------------------------------------------------------------------- */
 
 PairSPHSolidOMP::PairSPHSolidOMP(LAMMPS *lmp) :
-    PairSPHSolid(lmp), ThrOMP(lmp, THR_PAIR), thread_nmax(0), thread_width(0), split_build_step(-1)
+    PairSPHSolid(lmp), ThrOMP(lmp, THR_PAIR), thread_nmax(0), thread_width(0), deal_build(-1)
 {
   suffix_flag |= Suffix::OMP;
   respa_enable = 0;
@@ -79,33 +79,61 @@ void PairSPHSolidOMP::grow_thread_arrays(int nthreads)
 }
 
 /* ----------------------------------------------------------------------
-   the list's atoms split among the threads by their pairs, not by their
-   number: a half list holds its pairs unevenly (57 % of them in the first
-   half of the atoms of bench/'s 64,000-particle block), and an even split
-   leaves one thread waiting for the other in every pair pass
+   the list's atoms dealt to the threads in equal shares of their pairs, the
+   atoms with a pair on a wall apart from the rest.  An even split by atoms
+   would not do: a half list holds its pairs unevenly (57 % of them in the
+   first half of the atoms of bench/'s block).  Nor would one by all pairs: a
+   wall pair takes the scalar path of the virtual particles and costs two to
+   three soil pairs, and the walls' atoms lie together in the list (sorted by
+   bins, the base comes first), so one thread would take them all while the
+   other waited.  Dealt by kind, each thread gets its share of both.
 ------------------------------------------------------------------------- */
 
-void PairSPHSolidOMP::split_list_by_pairs(int nthreads)
+void PairSPHSolidOMP::deal_list_to_threads(int nthreads)
 {
   const int inum = list->inum;
-  // any split that covers [0, inum) is correct; one kept past a rebuild only costs balance
-  if (split_build_step == neighbor->lastcall && (int) pair_split.size() == nthreads + 1 &&
-      pair_split[nthreads] == inum)
+  // the deal names the atoms of one build of the list: a new build needs a new deal
+  if (deal_build == neighbor->ncalls && (int) thread_first.size() == nthreads + 1 &&
+      thread_first[nthreads] == inum)
     return;
-  split_build_step = neighbor->lastcall;
-  pair_split.assign(nthreads + 1, inum);
-  pair_split[0] = 0;
+  deal_build = neighbor->ncalls;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  const int *mask = atom->mask;
+
   // an atom's own work (its sums, its row) counts as one pair
-  bigint total = 0;
-  for (int ii = 0; ii < inum; ii++) total += numneigh[ilist[ii]] + 1;
-  bigint done = 0;
-  int t = 1;
-  for (int ii = 0; ii < inum && t < nthreads; ii++) {
-    done += numneigh[ilist[ii]] + 1;
-    while (t < nthreads && done * nthreads >= total * t) pair_split[t++] = ii + 1;
+  enum { SOIL, WALL };
+  bigint total[2] = {0, 0};
+  atom_kind.resize(inum);
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    bool on_wall = mask[i] & wall_groupbits;
+    for (int jj = 0; jj < numneigh[i] && !on_wall; jj++)
+      on_wall = mask[firstneigh[i][jj] & NEIGHMASK] & wall_groupbits;
+    atom_kind[ii] = on_wall ? WALL : SOIL;
+    total[atom_kind[ii]] += numneigh[i] + 1;
   }
+
+  // in list order, an atom whose pairs begin in the t-th of n shares of its kind's goes to t
+  bigint done[2] = {0, 0};
+  atom_thread.resize(inum);
+  thread_first.assign(nthreads + 1, 0);
+  for (int ii = 0; ii < inum; ii++) {
+    const int kind = atom_kind[ii];
+    const int t = static_cast<int>(MIN(nthreads - 1, done[kind] * nthreads / total[kind]));
+    atom_thread[ii] = t;
+    thread_first[t + 1]++;
+    done[kind] += numneigh[ilist[ii]] + 1;
+  }
+  for (int t = 0; t < nthreads; t++) thread_first[t + 1] += thread_first[t];
+
+  // each thread's wall atoms, then its soil atoms, each in list order
+  thread_atoms.resize(inum);
+  thread_next.assign(thread_first.begin(), thread_first.end() - 1);
+  for (const int kind : {WALL, SOIL})
+    for (int ii = 0; ii < inum; ii++)
+      if (atom_kind[ii] == kind) thread_atoms[thread_next[atom_thread[ii]]++] = ilist[ii];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -115,19 +143,20 @@ void PairSPHSolidOMP::gradient_loops()
   const int nthreads = comm->nthreads;
   const int nclear = first_pass_atoms();
   grow_thread_arrays(nthreads);
-  split_list_by_pairs(nthreads);
+  deal_list_to_threads(nthreads);
 
 #if defined(_OPENMP)
 #pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(nclear)
 #endif
   {
     const int tid = this_thread();
-    const int ifrom = pair_split[tid], ito = pair_split[tid + 1];
+    const int *atoms = thread_atoms.data() + thread_first[tid];
+    const int natoms = thread_first[tid + 1] - thread_first[tid];
     double **rows = tid == 0 ? scratch : thread_rows[tid - 1];
     double *drho = tid == 0 ? atom->drho : thread_drho[tid - 1];
     // every thread clears its own copy, the first thread the pair's, so all start together
     clear_first_pass(0, nclear, rows, drho);
-    run_gradient_pass(ifrom, ito, rows, drho);
+    run_gradient_pass(atoms, natoms, rows, drho);
 
 #if defined(_OPENMP)
 #pragma omp barrier
@@ -154,17 +183,18 @@ void PairSPHSolidOMP::crack_scan_loops()
   const int nthreads = comm->nthreads;
   const int nclear = first_pass_atoms();
   grow_thread_arrays(nthreads);
-  split_list_by_pairs(nthreads);
+  deal_list_to_threads(nthreads);
 
 #if defined(_OPENMP)
 #pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(nclear)
 #endif
   {
     const int tid = this_thread();
-    const int ifrom = pair_split[tid], ito = pair_split[tid + 1];
+    const int *atoms = thread_atoms.data() + thread_first[tid];
+    const int natoms = thread_first[tid + 1] - thread_first[tid];
     double **field = tid == 0 ? crack_field : thread_rows[tid - 1];
     clear_crack_field(0, nclear, field);
-    scan_crack_pairs(ifrom, ito, field);
+    scan_crack_pairs(atoms, natoms, field);
 
 #if defined(_OPENMP)
 #pragma omp barrier
@@ -221,18 +251,19 @@ void PairSPHSolidOMP::compute(int eflag, int vflag)
   prepare_force_terms();
 
   const int nall = atom->nlocal + atom->nghost;
-  split_list_by_pairs(comm->nthreads);
+  deal_list_to_threads(comm->nthreads);
 
 #if defined(_OPENMP)
 #pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag)
 #endif
   {
     const int tid = this_thread();
-    const int ifrom = pair_split[tid], ito = pair_split[tid + 1];
+    const int *atoms = thread_atoms.data() + thread_first[tid];
+    const int natoms = thread_first[tid + 1] - thread_first[tid];
     ThrData *thr = fix->get_thr(tid);
     thr->timer(Timer::START);
     ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, thr);
-    run_force_pass(ifrom, ito, thr->get_f(), thr);
+    run_force_pass(atoms, natoms, thr->get_f(), thr);
     thr->timer(Timer::PAIR);
     reduce_thr(this, eflag, vflag, thr);
   }
@@ -266,5 +297,6 @@ double PairSPHSolidOMP::memory_usage()
   double bytes = memory_usage_thr();
   bytes += PairSPHSolid::memory_usage();
   bytes += (double) thread_rows.size() * thread_nmax * (first_pass_width + 1) * sizeof(double);
+  bytes += (double) atom_thread.capacity() * (2 * sizeof(int) + sizeof(unsigned char));
   return bytes;
 }

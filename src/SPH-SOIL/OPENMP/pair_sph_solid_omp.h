@@ -42,12 +42,16 @@ class PairSPHSolidOMP : public PairSPHSolid, public ThrOMP {
   std::vector<double *> thread_drho;
   int thread_nmax;
   int thread_width;    // the first-pass row width the thread rows were made for
-  // thread t runs the list's atoms [pair_split[t], pair_split[t+1]): equal shares of the
-  // pairs, set for the list built at step split_build_step
-  std::vector<int> pair_split;
-  bigint split_build_step;
+  // thread t runs the atoms thread_atoms[thread_first[t] .. thread_first[t+1]), dealt for
+  // the neighbour list of build deal_build (Neighbor::ncalls)
+  std::vector<int> thread_atoms, thread_first;
+  bigint deal_build;
+  // the deal's working arrays, per listed atom: its kind (on a wall or not), its thread;
+  // and each thread's next free place
+  std::vector<unsigned char> atom_kind;
+  std::vector<int> atom_thread, thread_next;
 
-  void split_list_by_pairs(int nthreads);
+  void deal_list_to_threads(int nthreads);
   void threaded_over_local_atoms(void (PairSPHSolidOMP::*loop)(int, int));
   void grow_thread_arrays(int nthreads);
   void free_thread_arrays();
