@@ -10,6 +10,8 @@
 
 #include "pair_sph_solid_omp.h"
 
+#include "sph_deal.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "force.h"
@@ -79,7 +81,7 @@ void PairSPHSolidOMP::grow_thread_arrays(int nthreads)
 }
 
 /* ----------------------------------------------------------------------
-   the list's atoms dealt to the threads in equal shares of their pairs, the
+   the list's atoms dealt to the threads (sph_deal.h) in equal shares of their pairs, the
    atoms with a pair on a wall apart from the rest.  An even split by atoms
    would not do: a half list holds its pairs unevenly (57 % of them in the
    first half of the atoms of bench/'s block).  Nor would one by all pairs: a
@@ -102,38 +104,16 @@ void PairSPHSolidOMP::deal_list_to_threads(int nthreads)
   int **firstneigh = list->firstneigh;
   const int *mask = atom->mask;
 
-  // an atom's own work (its sums, its row) counts as one pair
-  enum { SOIL, WALL };
-  bigint total[2] = {0, 0};
   atom_kind.resize(inum);
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     bool on_wall = mask[i] & wall_groupbits;
     for (int jj = 0; jj < numneigh[i] && !on_wall; jj++)
       on_wall = mask[firstneigh[i][jj] & NEIGHMASK] & wall_groupbits;
-    atom_kind[ii] = on_wall ? WALL : SOIL;
-    total[atom_kind[ii]] += numneigh[i] + 1;
+    atom_kind[ii] = on_wall ? 1 : 0;
   }
-
-  // in list order, an atom whose pairs begin in the t-th of n shares of its kind's goes to t
-  bigint done[2] = {0, 0};
-  atom_thread.resize(inum);
-  thread_first.assign(nthreads + 1, 0);
-  for (int ii = 0; ii < inum; ii++) {
-    const int kind = atom_kind[ii];
-    const int t = static_cast<int>(MIN(nthreads - 1, done[kind] * nthreads / total[kind]));
-    atom_thread[ii] = t;
-    thread_first[t + 1]++;
-    done[kind] += numneigh[ilist[ii]] + 1;
-  }
-  for (int t = 0; t < nthreads; t++) thread_first[t + 1] += thread_first[t];
-
-  // each thread's wall atoms, then its soil atoms, each in list order
-  thread_atoms.resize(inum);
-  thread_next.assign(thread_first.begin(), thread_first.end() - 1);
-  for (const int kind : {WALL, SOIL})
-    for (int ii = 0; ii < inum; ii++)
-      if (atom_kind[ii] == kind) thread_atoms[thread_next[atom_thread[ii]]++] = ilist[ii];
+  SPHSoil::deal_by_kind(inum, ilist, numneigh, atom_kind.data(), nthreads, atom_thread,
+                        thread_next, thread_first, thread_atoms);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -46,8 +46,8 @@ class PairSPHSolidOMP : public PairSPHSolid, public ThrOMP {
   // the neighbour list of build deal_build (Neighbor::ncalls)
   std::vector<int> thread_atoms, thread_first;
   bigint deal_build;
-  // the deal's working arrays, per listed atom: its kind (on a wall or not), its thread;
-  // and each thread's next free place
+  // the deal's working arrays (sph_deal.h), per listed atom: its kind (1: a pair on a wall),
+  // its thread; and each thread's next free place
   std::vector<unsigned char> atom_kind;
   std::vector<int> atom_thread, thread_next;
 
