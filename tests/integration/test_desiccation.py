@@ -138,6 +138,20 @@ def test_bad_mould_length_is_an_error(lmp_run, mould):
                                     "edge of the mould (length 2); the strength field numbers "
                                     "at most 999")
 
+
+@pytest.mark.parametrize("mould", [MOULD_2D, MOULD_3D], ids=["2d", "3d"])
+def test_nonlocal_onset_reaches_the_damage(lmp_run, mould):
+    """`-var nonlocal R` gives fix sph/damage its nonlocal onset (whose physics
+    test_fracture.py checks) with the ghosts it needs; a negative radius is an error."""
+    output = lmp_run(mould, variables={"nonlocal": "-1e-3"}, expect_error=True)
+    assert lammps_error(output) == f"{mould.name}: nonlocal -1e-3 must be a radius (m), or 0 for none"
+    setup = mould.read_text().split("# the drying:")[0]
+    lmp_run.script(setup + "run 0\n", name="in.nonlocal",
+                   variables={"nonlocal": 2e-3, "dx": 1e-3, "images": "no", "dumps": "no"})
+    log = (lmp_run.workdir / "log.lammps").read_text()
+    assert re.search(r"^fix\s+damage soil sph/damage energy \* 0.02\s+nonlocal 0.002$", log, re.M)
+    assert re.search(r"^comm_modify cutoff 0.0030", log, re.M)
+
 def mould_2d(lmp_run, h, nprocs=1):
     lmp_run(MOULD_2D, variables=dict(MOULD_TEST, h=h), nprocs=nprocs)
     last = np.loadtxt(lmp_run.workdir / "cracks.dat")[-1]
