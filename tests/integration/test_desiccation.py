@@ -109,7 +109,6 @@ def test_negative_strength_cell_is_an_error(lmp_run, mould):
                                     "strength per particle")
 
 
-
 @pytest.mark.parametrize("mould", [MOULD_2D, MOULD_3D], ids=["2d", "3d"])
 def test_mould_length_is_an_option(lmp_run, mould):
     """`-var length` sets the mould's length: the soil fills length x (width x) h at dx, and
@@ -144,7 +143,8 @@ def test_nonlocal_onset_reaches_the_damage(lmp_run, mould):
     """`-var nonlocal R` gives fix sph/damage its nonlocal onset (whose physics
     test_fracture.py checks) with the ghosts it needs; a negative radius is an error."""
     output = lmp_run(mould, variables={"nonlocal": "-1e-3"}, expect_error=True)
-    assert lammps_error(output) == f"{mould.name}: nonlocal -1e-3 must be a radius (m), or 0 for none"
+    assert lammps_error(output) == (f"{mould.name}: nonlocal -1e-3 must be a radius (m), or 0 "
+                                    "for none")
     setup = mould.read_text().split("# the drying:")[0]
     lmp_run.script(setup + "run 0\n", name="in.nonlocal",
                    variables={"nonlocal": 2e-3, "dx": 1e-3, "images": "no", "dumps": "no"})

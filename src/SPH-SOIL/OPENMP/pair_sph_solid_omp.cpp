@@ -4,9 +4,9 @@
 ------------------------------------------------------------------------- */
 
 // OpenMP variant of pair sph/solid (-sf omp): both passes deal the neighbour list's atoms
-// to the threads.  Forces go to LAMMPS's per-thread force arrays (fix omp); the first pass's sums
-// (velocity gradient, moment matrix, density rate) to per-thread copies reduced after it.
-// The pair loops themselves are those of pair sph/solid.
+// to the threads.  Forces go to LAMMPS's per-thread force arrays (fix omp); the first pass's
+// sums (velocity gradient, moment matrix, density rate) to per-thread copies reduced after
+// it.  The pair loops themselves are those of pair sph/solid.
 
 #include "pair_sph_solid_omp.h"
 
@@ -81,14 +81,11 @@ void PairSPHSolidOMP::grow_thread_arrays(int nthreads)
 }
 
 /* ----------------------------------------------------------------------
-   the list's atoms dealt to the threads (sph_deal.h) in equal shares of their pairs, the
-   atoms with a pair on a wall apart from the rest.  An even split by atoms
-   would not do: a half list holds its pairs unevenly (57 % of them in the
-   first half of the atoms of bench/'s block).  Nor would one by all pairs: a
-   wall pair takes the scalar path of the virtual particles and costs two to
-   three soil pairs, and the walls' atoms lie together in the list (sorted by
-   bins, the base comes first), so one thread would take them all while the
-   other waited.  Dealt by kind, each thread gets its share of both.
+   the list's atoms dealt to the threads by kind (sph_deal.h): those with a
+   pair on a wall, whose pairs take the scalar path of the virtual particles
+   and cost two to three soil pairs, apart from the rest.  An even split by
+   atoms would not do either: a half list holds its pairs unevenly (57 % of
+   them in the first half of the atoms of bench/'s block).
 ------------------------------------------------------------------------- */
 
 void PairSPHSolidOMP::deal_list_to_threads(int nthreads)
