@@ -257,26 +257,44 @@ def test_base_holds_on_an_interface_that_slips(lmp_run):
     assert abs(counts[0] - counts[1]) <= 1
 
 
+def strength_field_cracks(lmp_run, name, **variables):
+    """The crack positions (m, sorted) that the coarse 2D mould on 1000 Pa ends with on a
+    Weibull field of strength (modulus 10, seed 1, one draw per particle: cell 0, the field
+    this was first measured on)."""
+    folder = lmp_run.workdir / name
+    folder.mkdir()
+    lmp_run(MOULD_2D, variables={"dx": 1e-3, "tau": 1000, "weibull": 10, "seed": 1, "cell": 0,
+                                 "images": "no", "dumps": "no", "out": folder, **variables},
+            log=f"{folder}/log.lammps")
+    positions = np.sort(last_crack_positions(folder / "crack_positions.dat")[:, 0])
+    print(f"{name}: cracks at {np.round(1e3 * positions, 2)} mm")
+    return positions
+
+
 def test_strength_field_places_the_cracks_whatever_the_rate(lmp_run):
-    """On a Weibull field of strength (modulus 10, seed 1, one draw per particle: cell 0,
-    the field this was first measured on) the coarse 2D mould on 1000 Pa cracks at the
-    same places under two ramps a factor 4 apart: the same count, each crack within one
-    particle spacing (1 mm) of its place under the other ramp.  On the uniform field the same two
-    ramps give 4 and 6 cracks (doc/desiccation.md): its cracks start together on a plateau
-    of equal stress, and the rate picks how many."""
-    positions = {}
-    for ramp in (0.05, 0.2):
-        folder = lmp_run.workdir / f"ramp{ramp}"
-        folder.mkdir()
-        lmp_run(MOULD_2D, variables={"dx": 1e-3, "tau": 1000, "ramp": ramp, "weibull": 10,
-                                     "seed": 1, "cell": 0, "images": "no", "dumps": "no",
-                                     "out": folder},
-                log=f"{folder}/log.lammps")
-        positions[ramp] = np.sort(last_crack_positions(folder / "crack_positions.dat")[:, 0])
-        print(f"ramp {ramp} s: cracks at {np.round(1e3 * positions[ramp], 2)} mm")
+    """On the strength field the coarse 2D mould cracks at the same places under two ramps a
+    factor 4 apart: the same count, each crack within one particle spacing (1 mm) of its
+    place under the other ramp.  On the uniform field the same two ramps give 4 and 6 cracks
+    (doc/desiccation.md): its cracks start together on a plateau of equal stress, and the
+    rate picks how many."""
+    positions = {ramp: strength_field_cracks(lmp_run, f"ramp{ramp}", ramp=ramp)
+                 for ramp in (0.05, 0.2)}
     assert len(positions[0.05]) >= 3
     assert len(positions[0.05]) == len(positions[0.2])
     np.testing.assert_allclose(positions[0.05], positions[0.2], atol=1e-3)
+
+
+def test_strength_field_places_the_cracks_whatever_the_timestep(lmp_run):
+    """On the strength field the timestep does not move the cracks either: fix sph/solid's
+    cfl 0.3 (the default) and 0.9, a timestep 3 times longer, give the same count, each crack
+    within one particle spacing of its place under the other.  On the uniform field the same
+    two timesteps give 4 and 6 cracks (doc/desiccation.md), as the rate does: a longer step
+    saves time only where a field places the cracks."""
+    positions = {cfl: strength_field_cracks(lmp_run, f"cfl{cfl}", ramp=0.05, cfl=cfl)
+                 for cfl in (0.3, 0.9)}
+    assert len(positions[0.3]) >= 3
+    assert len(positions[0.3]) == len(positions[0.9])
+    np.testing.assert_allclose(positions[0.3], positions[0.9], atol=1e-3)
 
 
 @pytest.mark.parametrize("mould", [MOULD_2D, MOULD_3D], ids=["2d", "3d"])
