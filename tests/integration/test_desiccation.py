@@ -271,30 +271,20 @@ def strength_field_cracks(lmp_run, name, **variables):
     return positions
 
 
-def test_strength_field_places_the_cracks_whatever_the_rate(lmp_run):
+def test_strength_field_places_the_cracks_whatever_the_rate_and_the_timestep(lmp_run):
     """On the strength field the coarse 2D mould cracks at the same places under two ramps a
-    factor 4 apart: the same count, each crack within one particle spacing (1 mm) of its
-    place under the other ramp.  On the uniform field the same two ramps give 4 and 6 cracks
-    (doc/desiccation.md): its cracks start together on a plateau of equal stress, and the
-    rate picks how many."""
-    positions = {ramp: strength_field_cracks(lmp_run, f"ramp{ramp}", ramp=ramp)
-                 for ramp in (0.05, 0.2)}
-    assert len(positions[0.05]) >= 3
-    assert len(positions[0.05]) == len(positions[0.2])
-    np.testing.assert_allclose(positions[0.05], positions[0.2], atol=1e-3)
-
-
-def test_strength_field_places_the_cracks_whatever_the_timestep(lmp_run):
-    """On the strength field the timestep does not move the cracks either: fix sph/solid's
-    cfl 0.3 (the default) and 0.9, a timestep 3 times longer, give the same count, each crack
-    within one particle spacing of its place under the other.  On the uniform field the same
-    two timesteps give 4 and 6 cracks (doc/desiccation.md), as the rate does: a longer step
-    saves time only where a field places the cracks."""
-    positions = {cfl: strength_field_cracks(lmp_run, f"cfl{cfl}", ramp=0.05, cfl=cfl)
-                 for cfl in (0.3, 0.9)}
-    assert len(positions[0.3]) >= 3
-    assert len(positions[0.3]) == len(positions[0.9])
-    np.testing.assert_allclose(positions[0.3], positions[0.9], atol=1e-3)
+    factor 4 apart, and under fix sph/solid's cfl 0.3 (the default) and 0.9, a timestep 3
+    times longer: the same count, each crack within one particle spacing (1 mm) of its place
+    in the default run.  On the uniform field the same two ramps give 4 and 6 cracks, and so
+    do the same two timesteps (doc/desiccation.md): its cracks start together on a plateau of
+    equal stress, and the rate or the step picks how many."""
+    default = strength_field_cracks(lmp_run, "default", ramp=0.05)
+    assert len(default) >= 3
+    for name, variables in (("slow_ramp", {"ramp": 0.2}),
+                            ("long_step", {"ramp": 0.05, "cfl": 0.9})):
+        other = strength_field_cracks(lmp_run, name, **variables)
+        assert len(other) == len(default), name
+        np.testing.assert_allclose(other, default, atol=1e-3, err_msg=name)
 
 
 @pytest.mark.parametrize("mould", [MOULD_2D, MOULD_3D], ids=["2d", "3d"])
