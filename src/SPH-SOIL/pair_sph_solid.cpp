@@ -51,24 +51,25 @@ const char cite_sph_soil[] =
 
 // One scratch row per atom serves both passes.  First pass: velocity gradient, then the
 // moment matrix M (its inverse after the pass); with the hourglass control then the
-// displacement gradient and the soil's own moment matrix.  Force pass: the force terms of
+// displacement gradient and the walls' share of M, which the first pass keeps apart from the
+// soil's (M is their sum, the soil's share alone corrects the displacement gradient, whose
+// virtual particles have no displacement of their own).  Force pass: the force terms of
 // sph_momentum.h: (sigma / rho^2) M^-1 and Gray's R, over the velocity gradient and M.  The
 // gradient is spent by then (fix sph/solid has advanced the stress with it) and M^-1 is read
 // out before P overwrites it; the displacement gradient stays where it is for the force pass.
 constexpr int GRADIENT = 0, NGRADIENT = 9, MOMENT = 9;
-constexpr int DISPLACEMENT_GRADIENT = 15, SOIL_MOMENT = 24;
+constexpr int DISPLACEMENT_GRADIENT = 15, WALL_MOMENT = 24;
 static_assert(MOMENT + 6 == PairSPHSolid::NFIRST_PASS, "the first pass's row: gradient, moment");
 static_assert(DISPLACEMENT_GRADIENT == PairSPHSolid::NFIRST_PASS && DISPLACEMENT_GRADIENT >= NTERMS &&
-                  SOIL_MOMENT + 6 == PairSPHSolid::NFIRST_PASS_HOURGLASS,
-              "the hourglass row: the first pass's, displacement gradient, soil moment");
+                  WALL_MOMENT + 6 == PairSPHSolid::NFIRST_PASS_HOURGLASS,
+              "the hourglass row: the first pass's, displacement gradient, walls' moment");
 static_assert(PairSPHSolid::NFIRST_PASS >= NTERMS, "the force terms fit a first-pass row");
 constexpr int PAIR_BLOCK = 16;    // neighbours computed together in one SIMD loop
 
 // The force pass's packed neighbour values: one row of PAIR_BLOCK columns per quantity.
-// x_i - x_j, |x_i - x_j|^2, m_i m_j (0 for pairs the loop does not serve), rho_j, the force
-// terms; v_i - v_j and the pair's mean sound speed (viscosity); u_j, its gradient and the
-// pair's hourglass modulus (hourglass control); whether the pair may be cracked, c_j and the
-// crack field of j (cut pairs).
+// x_i - x_j, |x_i - x_j|^2, m_i m_j, rho_j, the force terms; v_i - v_j and the pair's mean
+// sound speed (viscosity); u_j, its gradient and the pair's hourglass modulus (hourglass
+// control); whether the pair may be cracked, c_j and the crack field of j (cut pairs).
 constexpr int PACK_DEL = 0, PACK_RSQ = 3, PACK_MASSES = 4, PACK_RHO = 5, PACK_TERMS = 6;
 constexpr int PACK_VELOCITY = PACK_TERMS + NTERMS, PACK_SOUND_SPEED = PACK_VELOCITY + 3;
 constexpr int PACK_DISPLACEMENT = PACK_SOUND_SPEED + 1;
@@ -829,15 +830,17 @@ void PairSPHSolid::correct_gradients(int from, int to)
   for (int i = from; i < to; i++) {
     double inverse[6], raw[9];
     double *row = scratch[i];
+    if (hourglass_on()) {
+      // the pass summed the soil's pairs into M and the walls' apart
+      invert_moment(row + MOMENT, dimension, inverse);
+      for (int k = 0; k < NGRADIENT; k++) raw[k] = row[DISPLACEMENT_GRADIENT + k];
+      multiply_symmetric_right(raw, inverse, row + DISPLACEMENT_GRADIENT);
+      for (int k = 0; k < 6; k++) row[MOMENT + k] += row[WALL_MOMENT + k];
+    }
     invert_moment(row + MOMENT, dimension, inverse);
     for (int k = 0; k < 6; k++) row[MOMENT + k] = inverse[k];
     for (int k = 0; k < NGRADIENT; k++) raw[k] = row[GRADIENT + k];
     multiply_symmetric_right(raw, inverse, row + GRADIENT);
-    if (hourglass_on()) {
-      invert_moment(row + SOIL_MOMENT, dimension, inverse);
-      for (int k = 0; k < NGRADIENT; k++) raw[k] = row[DISPLACEMENT_GRADIENT + k];
-      multiply_symmetric_right(raw, inverse, row + DISPLACEMENT_GRADIENT);
-    }
   }
 }
 
@@ -943,7 +946,7 @@ void PairSPHSolid::gradient_pass(const int *atoms, int natoms, double **rows, do
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     const bool cracked_i = CRACK && zone[i] > 0.0;
-    double Li[DIM][DIM] = {}, Mi[NMOMENT] = {}, drho_i = 0.0;
+    double Li[DIM][DIM] = {}, Gi[DIM][DIM] = {}, Mi[NMOMENT] = {}, drho_i = 0.0;
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
@@ -994,27 +997,20 @@ void PairSPHSolid::gradient_pass(const int *atoms, int natoms, double **rows, do
       if (CORRECT) {
         // (x_j - x_i) (x) grad_i W_ij = -gw del (x) del, symmetric and the same from j
         double *Mj = rows[j] + MOMENT;
-        // with the hourglass control the soil's own moment matrix too: the same pairs less
-        // those of the walls' virtual particles, which have no displacement of their own
-        double *Si = rows[i] + SOIL_MOMENT, *Sj = rows[j] + SOIL_MOMENT;
         for (int k = 0; k < NMOMENT; k++) {
           const double dd = -gw * del[mrow[k]] * del[mcol[k]];
           Mi[k] += volume_j * dd;
           if (NEWTON || j < nlocal) Mj[mslot[k]] += volume_ij * dd;
-          if (HOURGLASS) {
-            Si[mslot[k]] += volume_j * dd;
-            if (NEWTON || j < nlocal) Sj[mslot[k]] += volume_ij * dd;
-          }
         }
       }
       if (HOURGLASS) {
         // the displacement gradient, summed as L is
-        double *Gi = rows[i] + DISPLACEMENT_GRADIENT, *Gj = rows[j] + DISPLACEMENT_GRADIENT;
+        double *Gj = rows[j] + DISPLACEMENT_GRADIENT;
         for (int r = 0; r < DIM; r++) {
           const double du = u[j][r] - u[i][r];
           for (int c = 0; c < DIM; c++) {
             const double outer = du * g[c];
-            Gi[3 * r + c] += volume_j * outer;
+            Gi[r][c] += volume_j * outer;
             if (NEWTON || j < nlocal) Gj[3 * r + c] += volume_ij * outer;
           }
         }
@@ -1022,7 +1018,10 @@ void PairSPHSolid::gradient_pass(const int *atoms, int natoms, double **rows, do
     }
 
     for (int r = 0; r < DIM; r++)
-      for (int c = 0; c < DIM; c++) rows[i][GRADIENT + 3 * r + c] += Li[r][c];
+      for (int c = 0; c < DIM; c++) {
+        rows[i][GRADIENT + 3 * r + c] += Li[r][c];
+        if (HOURGLASS) rows[i][DISPLACEMENT_GRADIENT + 3 * r + c] += Gi[r][c];
+      }
     drho[i] += drho_i;
     if (CORRECT)
       for (int k = 0; k < NMOMENT; k++) rows[i][MOMENT + mslot[k]] += Mi[k];
@@ -1064,8 +1063,10 @@ void PairSPHSolid::wall_gradient_pair(int i, int j, double gw, double delx, doub
     constexpr int vrow[6] = {0, 1, 2, 0, 0, 1}, vcol[6] = {0, 1, 2, 1, 2, 2};
     const double dd[6] = {del[0] * del[0], del[1] * del[1], del[2] * del[2],
                           del[0] * del[1], del[0] * del[2], del[1] * del[2]};
+    // with the hourglass control the walls' share of M stays apart from the soil's
+    const int share = hourglass_on() ? WALL_MOMENT : MOMENT;
     for (int k = 0; k < 6; k++)
-      if (n < 0 || vrow[k] == n || vcol[k] == n) rows[a][MOMENT + k] -= volume_b * gw * dd[k];
+      if (n < 0 || vrow[k] == n || vcol[k] == n) rows[a][share + k] -= volume_b * gw * dd[k];
   }
 }
 
@@ -1301,33 +1302,38 @@ void PairSPHSolid::force_pass(const int *atoms, int natoms, double **f, void *ta
     const int jnum = numneigh[i];
     double fi[3] = {0.0, 0.0, 0.0};
 
-    // neighbours in blocks: a scalar loop packs each neighbour's values into a block's
-    // columns (structure of arrays, as LAMMPS's INTEL package packs its neighbours), a
-    // branch-free loop with unit-stride reads computes the pair forces (one SIMD lane per
-    // pair), and a short scalar loop hands them out.  Wall pairs take their own scalar path.
-    for (int first = 0; first < jnum; first += PAIR_BLOCK) {
-      const int nblock = MIN(PAIR_BLOCK, jnum - first);
+    // neighbours in blocks: a scalar loop packs the values of the next PAIR_BLOCK
+    // neighbours inside the cutoff into a block's columns (structure of arrays, as LAMMPS's
+    // INTEL package packs its neighbours), a branch-free loop with unit-stride reads
+    // computes the pair forces (one SIMD lane per pair), and a short scalar loop hands them
+    // out.  Only the soil's pairs inside the cutoff take a lane: wall pairs take their own
+    // scalar path, and those of the list's skin none (on a cubic lattice, 12 of a particle's
+    // 92 neighbours at the examples' skin of 0.3 dx).
+    for (int jj = 0; jj < jnum;) {
+      int nblock = 0;
       int js[PAIR_BLOCK];
       double nb[NPACKED][PAIR_BLOCK];
       double out[3][PAIR_BLOCK];
       // the packing is a scalar loop (a pair with a wall's virtual particle is computed in it
       // at once): the gathers a vectorised packing would take are slower than scalar loads
-      for (int k = 0; k < nblock; k++) {
-        const int j = jlist[first + k] & NEIGHMASK;
-        js[k] = j;
+      for (; jj < jnum && nblock < PAIR_BLOCK; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
         const double *x_j = xf + 3 * j;
         double del[3] = {0.0, 0.0, 0.0}, rsq = 0.0;
         for (int c = 0; c < DIM; c++) {
           del[c] = xi[c] - x_j[c];
-          nb[PACK_DEL + c][k] = del[c];
           rsq += del[c] * del[c];
         }
-        const bool inside = rsq < cutoff_sq;
-        const bool wall = (mask_i | mask[j]) & walls_present;
-        if (inside && wall) wall_force_pair(i, j, rsq, del[0], del[1], del[2], f, tally_context);
+        if (rsq >= cutoff_sq) continue;
+        if ((mask_i | mask[j]) & walls_present) {
+          wall_force_pair(i, j, rsq, del[0], del[1], del[2], f, tally_context);
+          continue;
+        }
+        const int k = nblock++;
+        js[k] = j;
+        for (int c = 0; c < DIM; c++) nb[PACK_DEL + c][k] = del[c];
         nb[PACK_RSQ][k] = rsq;
-        // m_i m_j for the pairs this loop serves, 0 for the others
-        nb[PACK_MASSES][k] = inside && !wall ? mass_i * rmass[j] : 0.0;
+        nb[PACK_MASSES][k] = mass_i * rmass[j];
         nb[PACK_RHO][k] = rho[j];
         const double *terms_j = tf + stride * j;
         for (int c = 0; c < NTERMS; c++) nb[PACK_TERMS + c][k] = terms_j[c];
