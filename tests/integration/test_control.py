@@ -6,7 +6,7 @@ ringing."""
 import numpy as np
 import pytest
 
-from sphsoil.lammps_output import dump_frames, thermo_runs
+from sphsoil.lammps_output import dump_frames, last_crack_positions, thermo_runs
 from test_desiccation import MOULD_2D
 
 RATIO, EVERY, RAMP_STEPS, STRAIN = 0.01, 5, 2000, 1.0e-3
@@ -117,20 +117,31 @@ def test_scaled_rate_cracks_the_mould_as_load_hold_does(lmp_run):
 
 def test_held_mode_and_scaled_rate_crack_alike_under_two_ramps(lmp_run):
     """The 2D example's default drying (the hourglass control, the scaled rate at 0.0005, the
-    500 Pa interface) on the coarse mould (h = 4 mm, dx = 1 mm) cracks alike under ramps a
-    factor 4 apart: the same count within 1 and the same spacing (length over pieces) within
-    10 %; it dries to the end, and the base stays bonded under the middle of the pieces (under
-    20 % of the length debonded)."""
-    series = {ramp: mould(lmp_run, "scale", name=f"ramp{ramp}", h=0.004, tau=500, hourglass=0.3,
-                          ramp=ramp) for ramp in (0.05, 0.2)}
+    500 Pa interface) on the coarse mould (h = 4 mm, dx = 1 mm) and the strength field (seed
+    1, 1 mm cells) under ramps a factor 4 apart: it dries to the end, the count is within 1,
+    every crack of the slow ramp is a crack of the fast one (within 1 mm), and the base stays
+    bonded under the middle of the pieces (under 20 % of the length debonded).  The slow ramp
+    may lose a crack that the fast ramp's overshoot adds (here 2 against 1, so the spacing
+    differs): on 500 Pa it does so on two fields of four (doc/desiccation.md), and the
+    spacing's 10 % is checked on 1000 Pa (test_desiccation, every crack within 1 mm).  On the
+    uniform field the count follows round-off; under the plain ramp (control 0) this field
+    gives 4 against 2 cracks."""
+    series, positions = {}, {}
+    for ramp in (0.05, 0.2):
+        name = f"ramp{ramp}"
+        series[ramp] = mould(lmp_run, "scale", name=name, h=0.004, tau=500, hourglass=0.3,
+                             weibull=10, seed=1, ramp=ramp, dumps="no")
+        positions[ramp] = np.sort(last_crack_positions(
+            lmp_run.workdir / name / "crack_positions.dat")[:, 0])
     for ramp, d in series.items():
-        print(f"ramp {ramp} s: {d[-1, 2]:.0f} cracks, spacing {1e3 * d[-1, 3]:.1f} mm, "
+        print(f"ramp {ramp} s: {d[-1, 2]:.0f} cracks at {np.round(1e3 * positions[ramp], 2)} mm, "
               f"debonded {1e3 * d[-1, 9]:.1f} mm")
         assert d[-1, 1] == pytest.approx(0.05)
         assert d[-1, 9] < 0.2 * 0.1
-    fast, slow = series[0.05][-1], series[0.2][-1]
-    assert fast[2] >= 1 and abs(fast[2] - slow[2]) <= 1
-    assert slow[3] == pytest.approx(fast[3], rel=0.10)
+    fast, slow = positions[0.05], positions[0.2]
+    assert len(fast) >= 1 and abs(len(fast) - len(slow)) <= 1
+    for crack in slow:
+        assert np.min(np.abs(fast - crack)) <= 1e-3, f"slow-ramp crack at {crack} not in {fast}"
 
 
 # a free 2D block, no base, no gravity, no damping: it shrinks and rings alike whether it
