@@ -115,6 +115,20 @@ def test_scaled_rate_cracks_the_mould_as_load_hold_does(lmp_run):
     assert dried["scale"] < dried["hold"]
 
 
+def two_ramp_moulds(lmp_run):
+    """The 2D example's default drying on the coarse 500 Pa mould (h = 4 mm, dx = 1 mm) and
+    the strength field (seed 1, 1 mm cells) under ramps 0.05 and 0.2 s: cracks.dat's rows and
+    the sorted crack positions of each."""
+    series, positions = {}, {}
+    for ramp in (0.05, 0.2):
+        name = f"ramp{ramp}"
+        series[ramp] = mould(lmp_run, "scale", name=name, h=0.004, tau=500, hourglass=0.3,
+                             weibull=10, seed=1, ramp=ramp, dumps="no")
+        positions[ramp] = np.sort(last_crack_positions(
+            lmp_run.workdir / name / "crack_positions.dat")[:, 0])
+    return series, positions
+
+
 def test_held_mode_and_scaled_rate_crack_alike_under_two_ramps(lmp_run):
     """The 2D example's default drying (the hourglass control, the scaled rate at 0.0005, the
     500 Pa interface) on the coarse mould (h = 4 mm, dx = 1 mm) and the strength field (seed
@@ -126,13 +140,7 @@ def test_held_mode_and_scaled_rate_crack_alike_under_two_ramps(lmp_run):
     spacing's 10 % is checked on 1000 Pa (test_desiccation, every crack within 1 mm).  On the
     uniform field the count follows round-off; under the plain ramp (control 0) this field
     gives 4 against 2 cracks."""
-    series, positions = {}, {}
-    for ramp in (0.05, 0.2):
-        name = f"ramp{ramp}"
-        series[ramp] = mould(lmp_run, "scale", name=name, h=0.004, tau=500, hourglass=0.3,
-                             weibull=10, seed=1, ramp=ramp, dumps="no")
-        positions[ramp] = np.sort(last_crack_positions(
-            lmp_run.workdir / name / "crack_positions.dat")[:, 0])
+    series, positions = two_ramp_moulds(lmp_run)
     for ramp, d in series.items():
         print(f"ramp {ramp} s: {d[-1, 2]:.0f} cracks at {np.round(1e3 * positions[ramp], 2)} mm, "
               f"debonded {1e3 * d[-1, 9]:.1f} mm")
@@ -142,6 +150,18 @@ def test_held_mode_and_scaled_rate_crack_alike_under_two_ramps(lmp_run):
     assert len(fast) >= 1 and abs(len(fast) - len(slow)) <= 1
     for crack in slow:
         assert np.min(np.abs(fast - crack)) <= 1e-3, f"slow-ramp crack at {crack} not in {fast}"
+
+
+@pytest.mark.xfail(strict=True, reason="the issue's rate target on 500 Pa, missed: the slow "
+                   "ramp keeps one crack of two (spacing 50 against 33 mm), as on two fields of "
+                   "four (doc/desiccation.md); met on 1000 Pa (test_desiccation)")
+def test_two_ramps_space_the_cracks_alike_on_500_pa(lmp_run):
+    """The issue's rate target on the same two moulds: the spacing (length over pieces) within
+    10 %.  Kept as strict as it was, and known to miss: should it start to pass, the test
+    fails and the documented miss must be revisited."""
+    series, _ = two_ramp_moulds(lmp_run)
+    fast, slow = series[0.05][-1], series[0.2][-1]
+    assert slow[3] == pytest.approx(fast[3], rel=0.10)
 
 
 # a free 2D block, no base, no gravity, no damping: it shrinks and rings alike whether it
