@@ -31,6 +31,7 @@
 #include "sph_wall.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -104,6 +105,15 @@ constexpr double DEFAULT_HOURGLASS = 0.0;    // off: the paper's scheme
 // would set the particles' response instead of the material (the mould's bottom rows fail
 // already at 1, doc/desiccation.md)
 constexpr double MAX_HOURGLASS = 1.0;
+
+// del = x_a - x_b of a wall pair (in 2D the out-of-plane z stays out), and its square
+inline double wall_separation(const double *xa, const double *xb, bool planar, double del[3])
+{
+  del[0] = xa[0] - xb[0];
+  del[1] = xa[1] - xb[1];
+  del[2] = planar ? 0.0 : xa[2] - xb[2];
+  return del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
+}
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -117,7 +127,7 @@ PairSPHSolid::PairSPHSolid(LAMMPS *lmp) :
     through_own_cut(0.0),
     crack_active(0), effective_stress_flag(0), crack_cut(nullptr), crack_field(nullptr),
     crack_zone(nullptr), crack_field_step(-1), comm_stage(COMM_TERMS),
-    wall_groupbits(0)
+    wall_groupbits(0), setups(0), wall_pairs_build({-1, -1, -1})
 {
   if (lmp->citeme) lmp->citeme->add(cite_sph_soil);
   set_defaults();
@@ -580,24 +590,177 @@ int PairSPHSolid::find_wall(int mask) const
 }
 
 /* ----------------------------------------------------------------------
-   wall pair: a is the real particle, b the virtual one.  Returns the no-slip
-   relative velocity v_a - v_b = beta (v_a - v_wall).
+   a run's setup, after its neighbour build: counted, so that data kept per
+   build are taken again (neighbor->ncalls starts again from 0)
 ------------------------------------------------------------------------- */
 
-void PairSPHSolid::wall_relative_velocity(int a, int b, const FixSPHWall *wall,
-                                          double vrel[3]) const
+void PairSPHSolid::setup()
 {
-  double **x = atom->x;
-  double **v = atom->v;
-  const double scale =
-      no_slip_beta(wall->distance_inside(x[a]), wall->distance_outside(x[b]), wall->beta_max());
+  setups++;
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairSPHSolid::NeighborBuild PairSPHSolid::neighbor_build() const
+{
+  return {setups, neighbor->ncalls, neighbor->lastcall};
+}
+
+/* ----------------------------------------------------------------------
+   v_a - v_wall of a real atom a, of which a virtual partner b takes the
+   no-slip share: v_a - v_b = beta_ab (v_a - v_wall)
+------------------------------------------------------------------------- */
+
+void PairSPHSolid::wall_velocity_difference(int a, const FixSPHWall *wall, double dv[3]) const
+{
+  const double *va = atom->v[a];
   const double *vw = wall->velocity();
-  for (int k = 0; k < 3; k++) vrel[k] = scale * (v[a][k] - vw[k]);
+  for (int k = 0; k < 3; k++) dv[k] = va[k] - vw[k];
   // an interface with a shear strength holds the particles by its own traction (fix
   // sph/wall): the virtual particles keep only the normal part of the no-slip condition
   if (wall->slips())
     for (int k = 0; k < 3; k++)
-      if (k != wall->normal_axis()) vrel[k] = 0.0;
+      if (k != wall->normal_axis()) dv[k] = 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   the wall pairs of the current neighbour list, grouped by real atom and
+   wall (a counting sort of the list's pairs with one virtual atom); once
+   per build
+------------------------------------------------------------------------- */
+
+void PairSPHSolid::update_wall_pairs()
+{
+  if (wall_pairs_build == neighbor_build()) return;
+  wall_pairs_build = neighbor_build();
+  wall_group_atom.clear();
+  wall_group_wall.clear();
+  wall_first.assign(1, 0);
+  wall_partners.clear();
+  if (!wall_groupbits) return;
+
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int newton_pair = force->newton_pair;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  const int walls_present = wall_groupbits;
+
+  // a pair of two virtual atoms has no force; without Newton's third law a ghost's owner
+  // has the pair in its own list
+  auto partner_of = [&](int i, int j, int &real, int &virt) {
+    const bool virtual_i = mask[i] & walls_present, virtual_j = mask[j] & walls_present;
+    if (virtual_i == virtual_j) return false;
+    real = virtual_j ? i : j;
+    virt = virtual_j ? j : i;
+    return newton_pair || real < nlocal;
+  };
+
+  wall_count.assign(nall + 1, 0);
+  for (int pass = 0; pass < 2; pass++) {
+    for (int ii = 0; ii < list->inum; ii++) {
+      const int i = ilist[ii];
+      const int *jlist = firstneigh[i];
+      for (int jj = 0; jj < numneigh[i]; jj++) {
+        int real, virt;
+        if (!partner_of(i, jlist[jj] & NEIGHMASK, real, virt)) continue;
+        if (pass == 0) wall_count[real + 1]++;
+        else wall_partners[wall_count[real]++] = virt;
+      }
+    }
+    if (pass == 0) {
+      for (int a = 0; a < nall; a++) wall_count[a + 1] += wall_count[a];
+      // wall_count[a]: where atom a's partners start; the fill moves it to where they end
+      wall_partners.resize(wall_count[nall]);
+    }
+  }
+
+  // wall_count[a] is now where atom a's partners end; group them by wall
+  int start = 0;
+  for (int a = 0; a < nall; a++) {
+    const int end = wall_count[a];
+    if (end == start) continue;
+    int *partners = wall_partners.data();
+    if (walls.size() > 1)
+      std::stable_sort(partners + start, partners + end, [&](int b, int c) {
+        return find_wall(mask[b]) < find_wall(mask[c]);
+      });
+    for (int n = start; n < end; n++) {
+      const int wall = find_wall(mask[partners[n]]);
+      if (n == start || wall != wall_group_wall.back()) {
+        if (n > start) wall_first.push_back(n);
+        wall_group_atom.push_back(a);
+        wall_group_wall.push_back(wall);
+      }
+    }
+    wall_first.push_back(end);
+    start = end;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   first-pass sums of the wall groups [from, to): only the real atom a gains,
+   with v_b - v_a = -beta_ab (v_a - v_wall), so that L_a and drho_a take the
+   wall's velocity difference times sums over the partners
+------------------------------------------------------------------------- */
+
+void PairSPHSolid::wall_gradient_sums(int from, int to, double **rows, double *drho)
+{
+  double **x = atom->x;
+  const double *rmass = atom->rmass;
+  const double *vol = volume;
+  const CubicSplineKernel w_kernel = kernel;
+  const double cutoff_sq = cutoff * cutoff;
+  const bool planar = domain->dimension == 2;
+  // with the hourglass control the walls' share of M stays apart from the soil's
+  const int share = hourglass_on() ? WALL_MOMENT : MOMENT;
+  constexpr int vrow[6] = {0, 1, 2, 0, 0, 1}, vcol[6] = {0, 1, 2, 1, 2, 2};
+
+  for (int k = from; k < to; k++) {
+    const int a = wall_group_atom[k];
+    const FixSPHWall *wall = walls[wall_group_wall[k]];
+    const double *xa = x[a];
+    const double inside = wall->distance_inside(xa), beta_max = wall->beta_max();
+    // sums of V_b beta_ab grad_a W_ab, m_b beta_ab grad_a W_ab and V_b gw del (x) del
+    double volume_sum[3] = {0.0, 0.0, 0.0}, mass_sum[3] = {0.0, 0.0, 0.0};
+    double moment[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    for (int n = wall_first[k]; n < wall_first[k + 1]; n++) {
+      const int b = wall_partners[n];
+      const double *xb = x[b];
+      double del[3];
+      const double rsq = wall_separation(xa, xb, planar, del);
+      if (rsq >= cutoff_sq) continue;
+      const double gw = w_kernel.gradient_over_r(sqrt(rsq));
+      const double no_slip = no_slip_beta(inside, wall->distance_outside(xb), beta_max);
+      const double volume_weight = vol[b] * gw;
+      const double velocity_weight = no_slip * gw;
+      for (int c = 0; c < 3; c++) {
+        volume_sum[c] += vol[b] * velocity_weight * del[c];
+        mass_sum[c] += rmass[b] * velocity_weight * del[c];
+      }
+      if (correction_flag)
+        for (int m = 0; m < 6; m++) moment[m] += volume_weight * del[vrow[m]] * del[vcol[m]];
+    }
+
+    double dv[3];
+    wall_velocity_difference(a, wall, dv);
+    double *La = rows[a] + GRADIENT;
+    for (int r = 0; r < 3; r++)
+      for (int c = 0; c < 3; c++) La[3 * r + c] -= dv[r] * volume_sum[c];
+    drho[a] += dv[0] * mass_sum[0] + dv[1] * mass_sum[1] + dv[2] * mass_sum[2];
+    if (correction_flag) {
+      // a virtual particle's velocity is relative to a alone and carries none of the
+      // stretching along the plane: next to an interface that slips, where that stretching is
+      // free, it stays out of the moment matrix's tangential block, which would otherwise
+      // scale the first row's stretching down to 77 % and leave it in tension while the layer
+      // slides
+      const int normal = wall->slips() ? wall->normal_axis() : -1;
+      for (int m = 0; m < 6; m++)
+        if (normal < 0 || vrow[m] == normal || vcol[m] == normal) rows[a][share + m] -= moment[m];
+    }
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -629,6 +792,7 @@ void PairSPHSolid::compute_velocity_gradient()
     scan_cracks();
   }
 
+  update_wall_pairs();
   gradient_loops();
 
   if (newton_pair) {
@@ -852,6 +1016,7 @@ void PairSPHSolid::gradient_loops()
 {
   clear_first_pass(0, first_pass_atoms(), scratch, atom->drho);
   run_gradient_pass(list->ilist, list->inum, scratch, atom->drho);
+  wall_gradient_sums(0, wall_groups(), scratch, atom->drho);
 }
 
 /* ----------------------------------------------------------------------
@@ -955,13 +1120,9 @@ void PairSPHSolid::gradient_pass(const int *atoms, int natoms, double **rows, do
         del[k] = xi[k] - x[j][k];
         rsq += del[k] * del[k];
       }
-      if (rsq >= cutoff_sq) continue;
+      // wall pairs take their own loop, wall_gradient_sums()
+      if (rsq >= cutoff_sq || ((mask[i] | mask[j]) & walls_present)) continue;
       const double gw = w_kernel.gradient_over_r(sqrt(rsq));
-
-      if ((mask[i] | mask[j]) & walls_present) {
-        wall_gradient_pair(i, j, gw, del[0], del[1], DIM == 3 ? del[2] : 0.0, rows, drho);
-        continue;
-      }
 
       double g[DIM], dv[DIM], dvdotg = 0.0;
       for (int k = 0; k < DIM; k++) {
@@ -1025,48 +1186,6 @@ void PairSPHSolid::gradient_pass(const int *atoms, int natoms, double **rows, do
     drho[i] += drho_i;
     if (CORRECT)
       for (int k = 0; k < NMOMENT; k++) rows[i][MOMENT + mslot[k]] += Mi[k];
-  }
-}
-
-/* ----------------------------------------------------------------------
-   first-pass contribution of a pair with a virtual wall particle: only the
-   real particle a gains, with v_b - v_a = -beta (v_a - v_wall)
-------------------------------------------------------------------------- */
-
-void PairSPHSolid::wall_gradient_pair(int i, int j, double gw, double delx, double dely,
-                                      double delz, double **rows, double *drho)
-{
-  const int *mask = atom->mask;
-  const bool virtual_i = mask[i] & wall_groupbits, virtual_j = mask[j] & wall_groupbits;
-  if (virtual_i && virtual_j) return;
-  const int a = virtual_j ? i : j, b = virtual_j ? j : i;
-  if (a >= atom->nlocal && !force->newton_pair) return;
-
-  const double sg = (a == i) ? 1.0 : -1.0;    // x_a - x_b = sg * del
-  const double del[3] = {sg * delx, sg * dely, sg * delz};
-  const double ga[3] = {gw * del[0], gw * del[1], gw * del[2]};
-  const FixSPHWall *wall = walls[find_wall(mask[b])];
-  double vrel[3];
-  wall_relative_velocity(a, b, wall, vrel);
-
-  const double volume_b = volume[b];
-  double *La = rows[a] + GRADIENT;
-  for (int r = 0; r < 3; r++)
-    for (int c = 0; c < 3; c++) La[3 * r + c] -= volume_b * vrel[r] * ga[c];
-  drho[a] += atom->rmass[b] * (vrel[0] * ga[0] + vrel[1] * ga[1] + vrel[2] * ga[2]);
-  if (correction_flag) {
-    // a virtual particle's velocity is relative to a alone and carries none of the stretching
-    // along the plane: next to an interface that slips, where that stretching is free, it
-    // stays out of the moment matrix's tangential block, which would otherwise scale the
-    // first row's stretching down to 77 % and leave it in tension while the layer slides
-    const int n = wall->slips() ? wall->normal_axis() : -1;
-    constexpr int vrow[6] = {0, 1, 2, 0, 0, 1}, vcol[6] = {0, 1, 2, 1, 2, 2};
-    const double dd[6] = {del[0] * del[0], del[1] * del[1], del[2] * del[2],
-                          del[0] * del[1], del[0] * del[2], del[1] * del[2]};
-    // with the hourglass control the walls' share of M stays apart from the soil's
-    const int share = hourglass_on() ? WALL_MOMENT : MOMENT;
-    for (int k = 0; k < 6; k++)
-      if (n < 0 || vrow[k] == n || vcol[k] == n) rows[a][share + k] -= volume_b * gw * dd[k];
   }
 }
 
@@ -1138,7 +1257,9 @@ void PairSPHSolid::compute(int eflag, int vflag)
 
   if (eflag_either) tally_strain_energy();
 
+  update_wall_pairs();
   run_force_pass(list->ilist, list->inum, atom->f, nullptr);
+  run_wall_forces(0, wall_groups(), atom->f, nullptr);
 
   if (vflag_fdotr) virial_fdotr_compute();
 }
@@ -1314,8 +1435,8 @@ void PairSPHSolid::force_pass(const int *atoms, int natoms, double **f, void *ta
       int js[PAIR_BLOCK];
       double nb[NPACKED][PAIR_BLOCK];
       double out[3][PAIR_BLOCK];
-      // the packing is a scalar loop (a pair with a wall's virtual particle is computed in it
-      // at once): the gathers a vectorised packing would take are slower than scalar loads
+      // the packing is a scalar loop: the gathers a vectorised packing would take are slower
+      // than scalar loads
       for (; jj < jnum && nblock < PAIR_BLOCK; jj++) {
         const int j = jlist[jj] & NEIGHMASK;
         const double *x_j = xf + 3 * j;
@@ -1324,11 +1445,8 @@ void PairSPHSolid::force_pass(const int *atoms, int natoms, double **f, void *ta
           del[c] = xi[c] - x_j[c];
           rsq += del[c] * del[c];
         }
-        if (rsq >= cutoff_sq) continue;
-        if ((mask_i | mask[j]) & walls_present) {
-          wall_force_pair(i, j, rsq, del[0], del[1], del[2], f, tally_context);
-          continue;
-        }
+        // wall pairs take their own loop, wall_forces()
+        if (rsq >= cutoff_sq || ((mask_i | mask[j]) & walls_present)) continue;
         const int k = nblock++;
         js[k] = j;
         for (int c = 0; c < DIM; c++) nb[PACK_DEL + c][k] = del[c];
@@ -1443,65 +1561,101 @@ void PairSPHSolid::force_pass(const int *atoms, int natoms, double **f, void *ta
 }
 
 /* ----------------------------------------------------------------------
-   force-pass contribution of a pair with a virtual wall particle: the
-   virtual particle b mirrors the stress of the real one a (no spurious wall
+   force-pass contribution of the wall groups [from, to): the virtual
+   particle b mirrors the stress of the real one a (no spurious wall
    traction) and moves with the no-slip velocity; it takes no reaction,
-   fix sph/wall holds it
+   fix sph/wall holds it.  The mirrored terms make the force of a group
+   three sums over its partners (sph_momentum.h); a per-pair virial takes
+   them pair by pair.
 ------------------------------------------------------------------------- */
 
-void PairSPHSolid::wall_force_pair(int i, int j, double rsq, double delx, double dely,
-                                   double delz, double **f, void *tally_context)
+void PairSPHSolid::run_wall_forces(int from, int to, double **f, void *tally_context)
 {
-  const int *mask = atom->mask;
-  const bool virtual_i = mask[i] & wall_groupbits, virtual_j = mask[j] & wall_groupbits;
-  if (virtual_i && virtual_j) return;
-  const int a = virtual_j ? i : j, b = virtual_j ? j : i;
-  const int nlocal = atom->nlocal;
-  if (a >= nlocal && !force->newton_pair) return;
+  if (vflag_either && !vflag_fdotr) wall_forces<1>(from, to, f, tally_context);
+  else wall_forces<0>(from, to, f, tally_context);
+}
 
-  const double sg = (a == i) ? 1.0 : -1.0;    // x_a - x_b = sg * del
-  const double del[3] = {sg * delx, sg * dely, sg * delz};
-  const FixSPHWall *wall = walls[find_wall(mask[b])];
-  double vab[3];
-  wall_relative_velocity(a, b, wall, vab);
+template <int TALLY>
+void PairSPHSolid::wall_forces(int from, int to, double **f, void *tally_context)
+{
+  double **x = atom->x;
+  const double *rho = atom->rho;
+  const double *rmass = atom->rmass;
+  const int *type = atom->type;
+  const CubicSplineKernel w_kernel = kernel;
+  const double cutoff_sq = cutoff * cutoff;
+  const double h = smoothing_length();
+  const bool planar = domain->dimension == 2;
+  constexpr int voigt[3][3] = {{XX, XY, XZ}, {XY, YY, YZ}, {XZ, YZ, ZZ}};
 
-  const double r = sqrt(rsq);
-  double w, gw;
-  kernel.evaluate(r, w, gw);
-  double pi_ab = 0.0, fn = 0.0;
-  if (viscosity_flag) {
-    const double vdotx = vab[0] * del[0] + vab[1] * del[1] + vab[2] * del[2];
-    pi_ab = artificial_viscosity(vdotx, rsq, smoothing_length(), viscosity_h_sq_eps,
-                                 mean_sound_speed[atom->type[a]][atom->type[b]],
-                                 atom->rho[a] + atom->rho[b], alpha, beta);
-  }
-  if (artificial_stress_flag)
-    fn = artificial_stress_factor(w * inv_kernel_at_spacing, stress_exponent) - stress_offset;
-  // the virtual particle mirrors a: its stress, and the damage that stress carries; an
-  // interface with a shear strength takes none of its shear (fix sph/wall gives its traction)
-  const double *terms = scratch[a];
-  double mirrored[NTERMS];
-  if (wall->slips()) {
-    // the shear of the stress term and of Gray's artificial stress alike
-    constexpr int voigt[3][3] = {{XX, XY, XZ}, {XY, YY, YZ}, {XZ, YZ, ZZ}};
-    for (int k = 0; k < NTERMS; k++) mirrored[k] = terms[k];
-    const int n = wall->normal_axis();
-    for (int k = 0; k < 3; k++)
-      if (k != n) {
-        mirrored[PTERM + 3 * n + k] = mirrored[PTERM + 3 * k + n] = 0.0;
-        mirrored[RTERM + voigt[n][k]] = 0.0;
+  for (int k = from; k < to; k++) {
+    const int a = wall_group_atom[k];
+    const FixSPHWall *wall = walls[wall_group_wall[k]];
+    const double *xa = x[a];
+    const double inside = wall->distance_inside(xa), beta_max = wall->beta_max();
+    const double *speed_a = mean_sound_speed[type[a]];
+    double dv[3];
+    wall_velocity_difference(a, wall, dv);
+
+    // the virtual particles mirror a: its stress, and the damage that stress carries; an
+    // interface with a shear strength takes none of its shear (fix sph/wall gives its
+    // traction), of the stress term and of Gray's artificial stress alike
+    const double *terms = scratch[a];
+    double mirrored[NTERMS];
+    if (wall->slips()) {
+      for (int c = 0; c < NTERMS; c++) mirrored[c] = terms[c];
+      const int n = wall->normal_axis();
+      for (int c = 0; c < 3; c++)
+        if (c != n) {
+          mirrored[PTERM + 3 * n + c] = mirrored[PTERM + 3 * c + n] = 0.0;
+          mirrored[RTERM + voigt[n][c]] = 0.0;
+        }
+      terms = mirrored;
+    }
+
+    // sums of m_b g_ab, m_b Pi_ab g_ab and m_b f_ab g_ab, g_ab = grad_a W_ab
+    double sum_a[3] = {0.0, 0.0, 0.0}, sum_b[3] = {0.0, 0.0, 0.0}, sum_c[3] = {0.0, 0.0, 0.0};
+    for (int n = wall_first[k]; n < wall_first[k + 1]; n++) {
+      const int b = wall_partners[n];
+      const double *xb = x[b];
+      double del[3];
+      const double rsq = wall_separation(xa, xb, planar, del);
+      if (rsq >= cutoff_sq) continue;
+      const double r = sqrt(rsq);
+      double w, gw;
+      w_kernel.evaluate(r, w, gw);
+      double pi_ab = 0.0, fn = 0.0;
+      if (viscosity_flag) {
+        const double no_slip = no_slip_beta(inside, wall->distance_outside(xb), beta_max);
+        const double vdotx = no_slip * (dv[0] * del[0] + dv[1] * del[1] + dv[2] * del[2]);
+        pi_ab = artificial_viscosity(vdotx, rsq, h, viscosity_h_sq_eps, speed_a[type[b]],
+                                     rho[a] + rho[b], alpha, beta);
       }
-    terms = mirrored;
+      if (artificial_stress_flag)
+        fn = artificial_stress_factor(w * inv_kernel_at_spacing, stress_exponent) - stress_offset;
+      const double weight = rmass[b] * gw;
+      for (int c = 0; c < 3; c++) {
+        sum_a[c] += weight * del[c];
+        sum_b[c] += weight * pi_ab * del[c];
+        sum_c[c] += weight * fn * del[c];
+      }
+      if (TALLY) {
+        double fa[3];
+        mirrored_pair_sum(terms, sum_a, sum_b, sum_c, fa);
+        for (int c = 0; c < 3; c++) {
+          fa[c] *= rmass[a];
+          f[a][c] += fa[c];
+          sum_a[c] = sum_b[c] = sum_c[c] = 0.0;
+        }
+        tally_one(tally_context, a, fa[0], fa[1], fa[2], del[0], del[1], del[2]);
+      }
+    }
+    if (!TALLY) {
+      double fa[3];
+      mirrored_pair_sum(terms, sum_a, sum_b, sum_c, fa);
+      for (int c = 0; c < 3; c++) f[a][c] += rmass[a] * fa[c];
+    }
   }
-  double t[3][3];
-  momentum_pair_tensor<3, 1, 0>(terms, terms, pi_ab, fn, 1.0, 1.0, 1.0, t);
-
-  const double scale = atom->rmass[a] * atom->rmass[b] * gw;
-  double fa[3];
-  for (int p = 0; p < 3; p++) fa[p] = scale * (t[p][0] * del[0] + t[p][1] * del[1] + t[p][2] * del[2]);
-  for (int p = 0; p < 3; p++) f[a][p] += fa[p];
-  if (vflag_either && !vflag_fdotr)
-    tally_one(tally_context, a, fa[0], fa[1], fa[2], del[0], del[1], del[2]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1768,5 +1922,8 @@ double PairSPHSolid::memory_usage()
   bytes += (double) nmax * (first_pass_width + 1) * sizeof(double);
   if (hourglass_on()) bytes += (double) nmax * 3 * sizeof(double);
   if (crack_flag) bytes += (double) nmax * (NCRACK_FIELD + 2) * sizeof(double);
+  bytes += (double) (wall_group_atom.capacity() + wall_group_wall.capacity() +
+                     wall_first.capacity() + wall_partners.capacity() + wall_count.capacity()) *
+      sizeof(int);
   return bytes;
 }

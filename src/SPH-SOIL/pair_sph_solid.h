@@ -17,6 +17,7 @@ PairStyle(sph/solid,PairSPHSolid);
 #include "sph_elastic.h"
 #include "sph_kernel.h"
 
+#include <array>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -42,6 +43,7 @@ class PairSPHSolid : public Pair {
   void coeff(int, char **) override;
   void init_style() override;
   double init_one(int, int) override;
+  void setup() override;
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
   void write_restart_settings(FILE *) override;
@@ -138,6 +140,17 @@ class PairSPHSolid : public Pair {
   // virtual-particle walls
   std::vector<FixSPHWall *> walls;
   int wall_groupbits;
+  // the wall pairs of one build of the neighbour list, by groups: group k is the real atom
+  // wall_group_atom[k] (local, or a ghost with Newton's third law) with its virtual partners
+  // on wall wall_group_wall[k], wall_partners[wall_first[k] .. wall_first[k + 1]).  The
+  // passes compute them per group, apart from the soil's pairs, in per-atom sums.
+  std::vector<int> wall_group_atom, wall_group_wall, wall_first, wall_partners, wall_count;
+  // the neighbour build that data kept from one build to the next were taken from: a run's
+  // setup resets neighbor->ncalls, so the count of setups and the step of the build go with it
+  using NeighborBuild = std::array<bigint, 3>;
+  bigint setups;
+  NeighborBuild neighbor_build() const;
+  NeighborBuild wall_pairs_build;
 
   void allocate();
   void setup_kernel();
@@ -148,9 +161,12 @@ class PairSPHSolid : public Pair {
                           double &);
   void check_atoms();
   int find_wall(int mask) const;
-  void wall_relative_velocity(int, int, const FixSPHWall *, double *) const;
-  void wall_gradient_pair(int, int, double, double, double, double, double **, double *);
-  void wall_force_pair(int, int, double, double, double, double, double **, void *);
+  void wall_velocity_difference(int, const FixSPHWall *, double *) const;
+  void update_wall_pairs();
+  int wall_groups() const { return (int) wall_group_atom.size(); }
+  void wall_gradient_sums(int, int, double **, double *);
+  void run_wall_forces(int, int, double **, void *);
+  template <int TALLY> void wall_forces(int, int, double **, void *);
   void scan_cracks();
   void clear_crack_field(int, int, double **);
   void scan_crack_pairs(const int *, int, double **);

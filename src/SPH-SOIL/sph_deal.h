@@ -4,8 +4,8 @@
 ------------------------------------------------------------------------- */
 
 // The deal of a neighbour list's atoms to threads.  Atoms are of two kinds whose pairs cost
-// differently (those with a pair on a wall take the scalar path of the virtual particles)
-// and that lie together in a list sorted by bins; each thread takes an equal share of each
+// differently (those with a pair on a wall skip it, which the wall groups take apart) and
+// that lie together in a list sorted by bins; each thread takes an equal share of each
 // kind's pairs, so that each gets its share of both.  The deal depends on the list alone, so
 // a threaded run repeats to the last bit.
 

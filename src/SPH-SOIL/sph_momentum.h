@@ -92,6 +92,26 @@ namespace SPHSoil {
     }
   }
 
+  // The pairs of a particle with virtual particles that mirror its terms (terms_b = terms_a,
+  // an intact pair): T_ab = T0 - Pi_ab I + f_ab TR is linear in Pi_ab and f_ab, so that
+  //   sum_b m_b T_ab . g_ab = T0 . A - B + TR . C,
+  //   A = sum_b m_b g_ab,  B = sum_b m_b Pi_ab g_ab,  C = sum_b m_b f_ab g_ab,
+  // with g_ab = grad_a W_ab: three sums per particle in place of a tensor per pair.  T0 and
+  // T0 + TR are those of momentum_pair_tensor, so the physics stays written once there.
+  inline void mirrored_pair_sum(const double *terms, const double sum_a[3],
+                                const double sum_b[3], const double sum_c[3], double out[3])
+  {
+    double t0[3][3], t0_plus_tr[3][3];
+    momentum_pair_tensor<3, 0, 0>(terms, terms, 0.0, 0.0, 1.0, 1.0, 1.0, t0);
+    momentum_pair_tensor<3, 1, 0>(terms, terms, 0.0, 1.0, 1.0, 1.0, 1.0, t0_plus_tr);
+    // T0 . A + TR . C = T0 . (A - C) + (T0 + TR) . C
+    const double rest[3] = {sum_a[0] - sum_c[0], sum_a[1] - sum_c[1], sum_a[2] - sum_c[2]};
+    for (int p = 0; p < 3; p++)
+      out[p] = t0[p][0] * rest[0] + t0[p][1] * rest[1] + t0[p][2] * rest[2] +
+          t0_plus_tr[p][0] * sum_c[0] + t0_plus_tr[p][1] * sum_c[1] +
+          t0_plus_tr[p][2] * sum_c[2] - sum_b[p];
+  }
+
 }    // namespace SPHSoil
 }    // namespace LAMMPS_NS
 

@@ -389,6 +389,32 @@ TEST(MomentumPairTensor, IntactPairIsTheSymmetricSPHForm)
     for (int b = 0; b < 3; b++) EXPECT_DOUBLE_EQ(cut[a][b], tb[PTERM + 3 * a + b]);
 }
 
+TEST(MirroredPairSum, EqualsTheSumOfThePairTensors)
+{
+  // a particle and three virtual particles that mirror its terms, each pair with its own
+  // kernel gradient, viscosity and artificial stress factor: the three sums give the force
+  // that the pair tensors give pair by pair
+  double terms[NTERMS];
+  for (int k = 0; k < NTERMS; k++) terms[k] = 0.3 + 0.7 * k - 0.05 * k * k;
+  const double mass[3] = {1.5, 0.75, 2.0}, viscous[3] = {0.2, -0.1, 0.0};
+  const double factor[3] = {0.05, 0.3, -0.02};
+  const double gradient[3][3] = {{1.0, -2.0, 0.5}, {0.25, 0.0, -1.5}, {-0.7, 0.4, 0.9}};
+  double expected[3] = {0.0, 0.0, 0.0}, sum_a[3] = {}, sum_b[3] = {}, sum_c[3] = {};
+  for (int n = 0; n < 3; n++) {
+    double t[3][3];
+    momentum_pair_tensor<3, 1, 0>(terms, terms, viscous[n], factor[n], 1.0, 1.0, 1.0, t);
+    for (int p = 0; p < 3; p++) {
+      for (int q = 0; q < 3; q++) expected[p] += mass[n] * t[p][q] * gradient[n][q];
+      sum_a[p] += mass[n] * gradient[n][p];
+      sum_b[p] += mass[n] * viscous[n] * gradient[n][p];
+      sum_c[p] += mass[n] * factor[n] * gradient[n][p];
+    }
+  }
+  double out[3];
+  mirrored_pair_sum(terms, sum_a, sum_b, sum_c, out);
+  for (int p = 0; p < 3; p++) EXPECT_NEAR(out[p], expected[p], 1e-12 * std::fabs(expected[p]) + 1e-13);
+}
+
 TEST(ForceTerms, SplitCarriesTheDegradedStress)
 {
   // a particle with damage 0.6 and a uniaxial effective tension carries 0.4 of it, and its

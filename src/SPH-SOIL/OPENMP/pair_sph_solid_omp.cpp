@@ -6,7 +6,8 @@
 // OpenMP variant of pair sph/solid (-sf omp): both passes deal the neighbour list's atoms
 // to the threads.  Forces go to LAMMPS's per-thread force arrays (fix omp); the first pass's
 // sums (velocity gradient, moment matrix, density rate) to per-thread copies reduced after
-// it.  The pair loops themselves are those of pair sph/solid.
+// it.  The wall groups are split evenly among the threads after their share of the list.  The
+// pair loops themselves are those of pair sph/solid.
 
 #include "pair_sph_solid_omp.h"
 
@@ -38,7 +39,7 @@ int this_thread()
 /* ---------------------------------------------------------------------- */
 
 PairSPHSolidOMP::PairSPHSolidOMP(LAMMPS *lmp) :
-    PairSPHSolid(lmp), ThrOMP(lmp, THR_PAIR), thread_nmax(0), thread_width(0), deal_build(-1)
+    PairSPHSolid(lmp), ThrOMP(lmp, THR_PAIR), thread_nmax(0), thread_width(0), deal_build({-1, -1, -1})
 {
   suffix_flag |= Suffix::OMP;
   respa_enable = 0;
@@ -82,8 +83,8 @@ void PairSPHSolidOMP::grow_thread_arrays(int nthreads)
 
 /* ----------------------------------------------------------------------
    the list's atoms dealt to the threads by kind (sph_deal.h): those with a
-   pair on a wall, whose pairs take the scalar path of the virtual particles
-   and cost two to three soil pairs, apart from the rest.  An even split by
+   pair on a wall, which the pass skips for the wall groups, apart from the
+   rest, whose pairs all take the pair loop.  An even split by
    atoms would not do either: a half list holds its pairs unevenly (57 % of
    them in the first half of the atoms of bench/'s block).
 ------------------------------------------------------------------------- */
@@ -92,10 +93,10 @@ void PairSPHSolidOMP::deal_list_to_threads(int nthreads)
 {
   const int inum = list->inum;
   // the deal names the atoms of one build of the list: a new build needs a new deal
-  if (deal_build == neighbor->ncalls && (int) thread_first.size() == nthreads + 1 &&
+  if (deal_build == neighbor_build() && (int) thread_first.size() == nthreads + 1 &&
       thread_first[nthreads] == inum)
     return;
-  deal_build = neighbor->ncalls;
+  deal_build = neighbor_build();
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
@@ -134,6 +135,9 @@ void PairSPHSolidOMP::gradient_loops()
     // every thread clears its own copy, the first thread the pair's, so all start together
     clear_first_pass(0, nclear, rows, drho);
     run_gradient_pass(atoms, natoms, rows, drho);
+    int first_group, last_group, group_tid;
+    loop_setup_thr(first_group, last_group, group_tid, wall_groups(), nthreads);
+    wall_gradient_sums(first_group, last_group, rows, drho);
 
 #if defined(_OPENMP)
 #pragma omp barrier
@@ -228,10 +232,12 @@ void PairSPHSolidOMP::compute(int eflag, int vflag)
   prepare_force_terms();
 
   const int nall = atom->nlocal + atom->nghost;
-  deal_list_to_threads(comm->nthreads);
+  const int nthreads = comm->nthreads;
+  deal_list_to_threads(nthreads);
+  update_wall_pairs();
 
 #if defined(_OPENMP)
-#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag)
+#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag, nthreads)
 #endif
   {
     const int tid = this_thread();
@@ -241,6 +247,9 @@ void PairSPHSolidOMP::compute(int eflag, int vflag)
     thr->timer(Timer::START);
     ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, thr);
     run_force_pass(atoms, natoms, thr->get_f(), thr);
+    int first_group, last_group, group_tid;
+    loop_setup_thr(first_group, last_group, group_tid, wall_groups(), nthreads);
+    run_wall_forces(first_group, last_group, thr->get_f(), thr);
     thr->timer(Timer::PAIR);
     reduce_thr(this, eflag, vflag, thr);
   }

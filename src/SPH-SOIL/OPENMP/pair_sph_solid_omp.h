@@ -43,9 +43,9 @@ class PairSPHSolidOMP : public PairSPHSolid, public ThrOMP {
   int thread_nmax;
   int thread_width;    // the first-pass row width the thread rows were made for
   // thread t runs the atoms thread_atoms[thread_first[t] .. thread_first[t+1]), dealt for
-  // the neighbour list of build deal_build (Neighbor::ncalls)
+  // the neighbour list of build deal_build (neighbor_build())
   std::vector<int> thread_atoms, thread_first;
-  bigint deal_build;
+  NeighborBuild deal_build;
   // the deal's working arrays (sph_deal.h), per listed atom: its kind (1: a pair on a wall),
   // its thread; and each thread's next free place
   std::vector<unsigned char> atom_kind;

@@ -1,0 +1,69 @@
+"""Two virtual-particle walls that meet at a corner: a block in the corner of a floor (zlo)
+and a side wall (xlo), pressed into it by a body force along the corner's diagonal, is the
+same block mirrored in the plane x = z.  The particles near the corner have partners on both
+walls, each taken with its own wall's plane, velocity and interface; a wall taken for the
+other would break the mirror."""
+
+import numpy as np
+import pytest
+
+from sphsoil.lammps_output import last_frame
+
+INPUT = """
+units           si
+atom_style      sph/solid
+atom_modify     map array
+comm_modify     vel yes
+boundary        s p s
+lattice         sc 1e-3 origin 0.5 0.5 0.5
+region          box block -3 6 0 4 -3 6
+create_box      2 box
+region          soil block 0 6 INF INF 0 6
+region          side block -3 0 INF INF 0 6
+region          floor block 0 6 INF INF -3 0
+create_atoms    1 region soil
+create_atoms    2 region side
+create_atoms    2 region floor
+group           soil type 1
+group           side region side
+group           floor region floor
+group           virtual type 2
+set             group all mass $(1330*1e-9)
+set             group all sph/rho 1330
+pair_style      sph/solid 1e-3
+pair_coeff      * * 4e6 0.2 1330
+neighbor        3e-4 bin
+neigh_modify    exclude group virtual virtual
+fix             integrate soil sph/solid
+fix             side side sph/wall xlo 0.0 ${interface}
+fix             floor floor sph/wall zlo 0.0 ${interface}
+fix             press soil gravity 2000.0 vector -1 0 -1
+timestep        $(0.9*f_integrate)
+compute         s soil property/atom sxx szz sxz x0 y0 z0
+dump            out soil custom 400 final.dump id xu yu zu c_s[*]
+dump_modify     out sort id format float %.17g
+run             400
+"""
+
+
+@pytest.mark.parametrize("interface", ["", "shear_strength 100"])
+def test_block_in_a_corner_is_its_own_mirror(lmp_run, interface):
+    lmp_run.script(INPUT.replace("${interface}", interface))
+    step, _, s = last_frame(lmp_run.workdir / "final.dump")
+    assert step == 400
+    x0, y0, z0 = s["c_s[4]"], s["c_s[5]"], s["c_s[6]"]
+    # each particle's mirror: the one whose reference position has x and z swapped
+    key = {(round(a * 1e4), round(b * 1e4), round(c * 1e4)): n
+           for n, (a, b, c) in enumerate(zip(x0, y0, z0))}
+    mirror = np.array([key[(round(c * 1e4), round(b * 1e4), round(a * 1e4))]
+                       for a, b, c in zip(x0, y0, z0)])
+    ux, uz = s["xu"] - x0, s["zu"] - z0
+    scale = np.abs(ux).max()
+    assert scale > 1e-7    # the block was pressed into the corner
+    print(f"largest displacement {scale:.3e} m")
+    assert np.abs(ux - uz[mirror]).max() <= 1e-8 * scale
+    assert np.abs(s["yu"] - y0 - (s["yu"] - y0)[mirror]).max() <= 1e-8 * scale
+    stress = np.abs(s["c_s[1]"]).max()
+    assert stress > 1.0
+    assert np.abs(s["c_s[1]"] - s["c_s[2]"][mirror]).max() <= 1e-8 * stress
+    assert np.abs(s["c_s[3]"] - s["c_s[3]"][mirror]).max() <= 1e-8 * stress
