@@ -1079,8 +1079,11 @@ void PairSPHSolid::run_gradient_pass(const int *atoms, int natoms, double **rows
 template <int DIM, int NEWTON, int CORRECT, int CRACK, int HOURGLASS>
 void PairSPHSolid::gradient_pass(const int *atoms, int natoms, double **rows, double *drho)
 {
-  double **x = atom->x;
-  double **v = atom->v;
+  // flat views of the contiguous per-atom arrays: no row pointer to load per neighbour
+  const double *xf = atom->x[0];
+  const double *vf = atom->v[0];
+  double *rowf = natoms > 0 ? rows[0] : nullptr;
+  const int stride = first_pass_width;
   const double *rmass = atom->rmass;
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
@@ -1101,12 +1104,12 @@ void PairSPHSolid::gradient_pass(const int *atoms, int natoms, double **rows, do
   const double *zone = crack_zone;
   const double through = through_own_cut;
   // the hourglass control's sums: the displacement gradient and the soil's moment matrix
-  double **u = displacement;
+  const double *uf = HOURGLASS ? displacement[0] : nullptr;
 
   for (int ii = 0; ii < natoms; ii++) {
     const int i = atoms[ii];
-    const double *xi = x[i];
-    const double *vi = v[i];
+    const double *xi = xf + 3 * i;
+    const double *vi = vf + 3 * i;
     const double volume_i = vol[i], mass_i = rmass[i];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
@@ -1117,7 +1120,7 @@ void PairSPHSolid::gradient_pass(const int *atoms, int natoms, double **rows, do
       const int j = jlist[jj] & NEIGHMASK;
       double del[DIM], rsq = 0.0;
       for (int k = 0; k < DIM; k++) {
-        del[k] = xi[k] - x[j][k];
+        del[k] = xi[k] - xf[3 * j + k];
         rsq += del[k] * del[k];
       }
       // wall pairs take their own loop, wall_gradient_sums()
@@ -1127,7 +1130,7 @@ void PairSPHSolid::gradient_pass(const int *atoms, int natoms, double **rows, do
       double g[DIM], dv[DIM], dvdotg = 0.0;
       for (int k = 0; k < DIM; k++) {
         g[k] = gw * del[k];
-        dv[k] = v[j][k] - vi[k];
+        dv[k] = vf[3 * j + k] - vi[k];
         dvdotg += dv[k] * g[k];
       }
       // near a crack each atom weighs the other by w (sph_crack.h): an intact particle stops
@@ -1145,7 +1148,8 @@ void PairSPHSolid::gradient_pass(const int *atoms, int natoms, double **rows, do
         mass_ij *= weight_j;
       }
       // (v_j - v_i) (x) grad_i W_ij serves both atoms: from j both factors change sign
-      double *Lj = rows[j] + GRADIENT;
+      double *row_j = rowf + stride * j;
+      double *Lj = row_j + GRADIENT;
       for (int r = 0; r < DIM; r++)
         for (int c = 0; c < DIM; c++) {
           const double outer = dv[r] * g[c];
@@ -1157,7 +1161,7 @@ void PairSPHSolid::gradient_pass(const int *atoms, int natoms, double **rows, do
 
       if (CORRECT) {
         // (x_j - x_i) (x) grad_i W_ij = -gw del (x) del, symmetric and the same from j
-        double *Mj = rows[j] + MOMENT;
+        double *Mj = row_j + MOMENT;
         for (int k = 0; k < NMOMENT; k++) {
           const double dd = -gw * del[mrow[k]] * del[mcol[k]];
           Mi[k] += volume_j * dd;
@@ -1166,9 +1170,9 @@ void PairSPHSolid::gradient_pass(const int *atoms, int natoms, double **rows, do
       }
       if (HOURGLASS) {
         // the displacement gradient, summed as L is
-        double *Gj = rows[j] + DISPLACEMENT_GRADIENT;
+        double *Gj = row_j + DISPLACEMENT_GRADIENT;
         for (int r = 0; r < DIM; r++) {
-          const double du = u[j][r] - u[i][r];
+          const double du = uf[3 * j + r] - uf[3 * i + r];
           for (int c = 0; c < DIM; c++) {
             const double outer = du * g[c];
             Gi[r][c] += volume_j * outer;
