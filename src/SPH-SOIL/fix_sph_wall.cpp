@@ -55,7 +55,8 @@ constexpr double CONTACT_STIFFNESS_FACTOR = 2.0;
 FixSPHWall::FixSPHWall(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), axis(2), side(1), plane(0.0), wall_velocity{0.0, 0.0, 0.0},
     max_beta(DEFAULT_BETA_MAX), interface_shear(0.0), stiffness_given(0.0), spacing(0.0),
-    material_groupbits(0), anchor(nullptr), anchor_rows(0), held_local{0.0, 0.0, 0.0}, dtv(0.0)
+    material_groupbits(0), anchor(nullptr), anchor_rows(0), held_local{0.0, 0.0, 0.0}, dtv(0.0),
+    neighbor_build_count(0)
 {
   if (narg < 5) utils::missing_cmd_args(FLERR, "fix sph/wall", error);
   restart_global = 1;    // a moving wall's plane is state
@@ -134,7 +135,7 @@ FixSPHWall::~FixSPHWall()
 
 int FixSPHWall::setmask()
 {
-  return INITIAL_INTEGRATE | POST_FORCE;
+  return INITIAL_INTEGRATE | POST_NEIGHBOR | MIN_POST_NEIGHBOR | POST_FORCE;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -26,6 +26,9 @@ class FixSPHWall : public Fix {
   int setmask() override;
   void init() override;
   void setup(int) override;
+  void setup_post_neighbor() override { neighbor_build_count++; }
+  void post_neighbor() override { neighbor_build_count++; }
+  void min_post_neighbor() override { neighbor_build_count++; }
   void initial_integrate(int) override;
   void post_force(int) override;
   void reset_dt() override;
@@ -53,6 +56,10 @@ class FixSPHWall : public Fix {
   // the interface holds the particles on it by its own traction, which slips at its shear
   // strength; false: the base is bonded
   bool slips() const { return interface_shear > 0.0; }
+  // neighbour builds since the fix was made, counted after each build of every run, rerun
+  // or minimization (neighbor->ncalls starts again from 0 at each setup): pair sph/solid
+  // takes its wall pairs from the list again after each
+  bigint neighbor_builds() const { return neighbor_build_count; }
 
  private:
   int axis;       // 0, 1, 2 for x, y, z
@@ -71,6 +78,7 @@ class FixSPHWall : public Fix {
   // this rank's particles held and slipping, and the sum of their tractions' magnitudes
   double held_local[3];
   double dtv;
+  bigint neighbor_build_count;
 
   void hold_virtual_particles();
   void release_anchors(int, int);

@@ -127,7 +127,7 @@ PairSPHSolid::PairSPHSolid(LAMMPS *lmp) :
     through_own_cut(0.0),
     crack_active(0), effective_stress_flag(0), crack_cut(nullptr), crack_field(nullptr),
     crack_zone(nullptr), crack_field_step(-1), comm_stage(COMM_TERMS),
-    wall_groupbits(0), setups(0), wall_pairs_build({-1, -1, -1})
+    wall_groupbits(0), list_epoch(0), wall_pairs_build({-1, -1})
 {
   if (lmp->citeme) lmp->citeme->add(cite_sph_soil);
   set_defaults();
@@ -441,6 +441,9 @@ void PairSPHSolid::init_style()
     error->all(FLERR,
                "Pair style sph/solid: a run needs fix sph/solid to advance density and stress");
 
+  // the walls, and the atoms, may have changed since the last run: nothing kept per build
+  // of the list serves
+  list_epoch++;
   walls.clear();
   wall_groupbits = 0;
   for (auto &fix : modify->get_fix_by_style("^sph/wall")) {
@@ -596,14 +599,14 @@ int PairSPHSolid::find_wall(int mask) const
 
 void PairSPHSolid::setup()
 {
-  setups++;
+  list_epoch++;
 }
 
 /* ---------------------------------------------------------------------- */
 
 PairSPHSolid::NeighborBuild PairSPHSolid::neighbor_build() const
 {
-  return {setups, neighbor->ncalls, neighbor->lastcall};
+  return {list_epoch, neighbor->ncalls, neighbor->lastcall};
 }
 
 /* ----------------------------------------------------------------------
@@ -631,8 +634,9 @@ void PairSPHSolid::wall_velocity_difference(int a, const FixSPHWall *wall, doubl
 
 void PairSPHSolid::update_wall_pairs()
 {
-  if (wall_pairs_build == neighbor_build()) return;
-  wall_pairs_build = neighbor_build();
+  const std::array<bigint, 2> build = {list_epoch, walls.empty() ? -1 : walls[0]->neighbor_builds()};
+  if (wall_pairs_build == build) return;
+  wall_pairs_build = build;
   wall_group_atom.clear();
   wall_group_wall.clear();
   wall_first.assign(1, 0);
@@ -1432,7 +1436,7 @@ void PairSPHSolid::force_pass(const int *atoms, int natoms, double **f, void *ta
     // INTEL package packs its neighbours), a branch-free loop with unit-stride reads
     // computes the pair forces (one SIMD lane per pair), and a short scalar loop hands them
     // out.  Only the soil's pairs inside the cutoff take a lane: wall pairs take their own
-    // scalar path, and those of the list's skin none (on a cubic lattice, 12 of a particle's
+    // loop (wall_forces()), and those of the list's skin none (on a cubic lattice, 12 of a particle's
     // 92 neighbours at the examples' skin of 0.3 dx).
     for (int jj = 0; jj < jnum;) {
       int nblock = 0;

@@ -145,12 +145,15 @@ class PairSPHSolid : public Pair {
   // on wall wall_group_wall[k], wall_partners[wall_first[k] .. wall_first[k + 1]).  The
   // passes compute them per group, apart from the soil's pairs, in per-atom sums.
   std::vector<int> wall_group_atom, wall_group_wall, wall_first, wall_partners, wall_count;
-  // the neighbour build that data kept from one build to the next were taken from: a run's
-  // setup resets neighbor->ncalls, so the count of setups and the step of the build go with it
+  // the count of this pair's inits and setups: a run's setup starts neighbor->ncalls again
+  // from 0, so data kept from one neighbour build to the next name their build with it
+  bigint list_epoch;
+  // the build the wall groups were taken from: the epoch and the walls' count of builds
+  std::array<bigint, 2> wall_pairs_build;
+  // the build of the list, by the epoch, neighbor->ncalls and the build's step (the /omp
+  // variant's deal, which a stale key would only unbalance)
   using NeighborBuild = std::array<bigint, 3>;
-  bigint setups;
   NeighborBuild neighbor_build() const;
-  NeighborBuild wall_pairs_build;
 
   void allocate();
   void setup_kernel();

@@ -20,16 +20,17 @@ namespace SPHSoil {
 
   // Deals the n atoms ilist[0..n) to nthreads threads: atoms[first[t] .. first[t+1]) are
   // thread t's, its kind-1 atoms before its kind-0 ones, each kind in list order.  An atom's
-  // work is its numneigh pairs and one for itself (its sums, its row); kind[ii] is 0 or 1.
+  // work is its pairs (pairs[i] for atom i, its list's pairs or those of them its pair loops
+  // compute) and one for itself (its sums, its row); kind[ii] is 0 or 1.
   // An atom whose work begins in the t-th of nthreads equal shares of its kind's work goes
   // to thread t.  thread and next are working space.
-  inline void deal_by_kind(int n, const int *ilist, const int *numneigh,
+  inline void deal_by_kind(int n, const int *ilist, const int *pairs,
                            const unsigned char *kind, int nthreads, std::vector<int> &thread,
                            std::vector<int> &next, std::vector<int> &first,
                            std::vector<int> &atoms)
   {
     int64_t total[2] = {0, 0}, done[2] = {0, 0};
-    for (int ii = 0; ii < n; ii++) total[kind[ii]] += numneigh[ilist[ii]] + 1;
+    for (int ii = 0; ii < n; ii++) total[kind[ii]] += pairs[ilist[ii]] + 1;
 
     thread.resize(n);
     first.assign(nthreads + 1, 0);
@@ -39,7 +40,7 @@ namespace SPHSoil {
       const int t = share < nthreads - 1 ? static_cast<int>(share) : nthreads - 1;
       thread[ii] = t;
       first[t + 1]++;
-      done[k] += numneigh[ilist[ii]] + 1;
+      done[k] += pairs[ilist[ii]] + 1;
     }
     for (int t = 0; t < nthreads; t++) first[t + 1] += first[t];
 

@@ -67,3 +67,55 @@ def test_block_in_a_corner_is_its_own_mirror(lmp_run, interface):
     assert stress > 1.0
     assert np.abs(s["c_s[1]"] - s["c_s[2]"][mirror]).max() <= 1e-8 * stress
     assert np.abs(s["c_s[3]"] - s["c_s[3]"][mirror]).max() <= 1e-8 * stress
+
+
+KEPT = """
+units           si
+atom_style      sph/solid
+atom_modify     map array
+comm_modify     vel yes
+boundary        s p s
+lattice         sc 1e-3 origin 0.5 0.5 0.5
+region          box block 0 8 0 4 -3 4
+create_box      2 box
+region          soil block INF INF INF INF 0 4
+region          base block INF INF INF INF -3 0
+region          notch block 2 5 INF INF 0 2
+create_atoms    1 region soil
+create_atoms    2 region base
+group           soil type 1
+group           base type 2
+set             group all mass $(1330*1e-9)
+set             group all sph/rho 1330
+pair_style      sph/solid 1e-3
+pair_coeff      * * 4e6 0.2 1330
+neighbor        3e-4 bin
+neigh_modify    exclude group base base
+fix             integrate soil sph/solid
+fix             base base sph/wall zlo 0.0
+velocity        soil set 0.01 0.0 -0.02
+timestep        1e-6
+${before}
+run             0
+${between}
+run             0
+write_dump      soil custom forces.dump id fx fy fz modify sort id format float %.17g
+"""
+
+
+def test_wall_pairs_follow_the_atoms_between_runs(lmp_run):
+    """Atoms deleted between two runs at the same step renumber the rest: the second run's
+    wall forces are those of a run that deleted them before its first (the wall pairs are
+    taken again, not kept from the first run's list)."""
+    delete = "delete_atoms region notch compress no"
+    forces = []
+    for before, between in ((delete, ""), ("", delete)):
+        lmp_run.script(KEPT.replace("${before}", before).replace("${between}", between))
+        _, _, f = last_frame(lmp_run.workdir / "forces.dump")
+        forces.append(f)
+    fresh, kept = forces
+    assert np.array_equal(fresh["id"], kept["id"])
+    scale = np.abs(fresh["fz"]).max()
+    assert scale > 0.0    # the base's viscosity acts on the moving soil
+    for c in ("fx", "fy", "fz"):
+        assert np.abs(kept[c] - fresh[c]).max() <= 1e-10 * scale, c

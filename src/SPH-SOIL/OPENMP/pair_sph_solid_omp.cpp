@@ -83,10 +83,10 @@ void PairSPHSolidOMP::grow_thread_arrays(int nthreads)
 
 /* ----------------------------------------------------------------------
    the list's atoms dealt to the threads by kind (sph_deal.h): those with a
-   pair on a wall, which the pass skips for the wall groups, apart from the
-   rest, whose pairs all take the pair loop.  An even split by
-   atoms would not do either: a half list holds its pairs unevenly (57 % of
-   them in the first half of the atoms of bench/'s block).
+   pair on a wall apart from the rest, each atom's work counted by the pairs
+   the pair loops compute (its wall pairs are the wall groups', split apart).
+   An even split by atoms would not do either: a half list holds its pairs
+   unevenly (57 % of them in the first half of the atoms of bench/'s block).
 ------------------------------------------------------------------------- */
 
 void PairSPHSolidOMP::deal_list_to_threads(int nthreads)
@@ -103,15 +103,22 @@ void PairSPHSolidOMP::deal_list_to_threads(int nthreads)
   const int *mask = atom->mask;
 
   atom_kind.resize(inum);
+  loop_pairs.assign(atom->nlocal, 0);
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    bool on_wall = mask[i] & wall_groupbits;
-    for (int jj = 0; jj < numneigh[i] && !on_wall; jj++)
-      on_wall = mask[firstneigh[i][jj] & NEIGHMASK] & wall_groupbits;
+    const bool virtual_i = mask[i] & wall_groupbits;
+    bool on_wall = virtual_i;
+    int soil_pairs = 0;
+    for (int jj = 0; jj < numneigh[i]; jj++) {
+      const bool wall_pair = virtual_i || (mask[firstneigh[i][jj] & NEIGHMASK] & wall_groupbits);
+      on_wall = on_wall || wall_pair;
+      soil_pairs += wall_pair ? 0 : 1;
+    }
+    loop_pairs[i] = soil_pairs;
     atom_kind[ii] = on_wall ? 1 : 0;
   }
-  SPHSoil::deal_by_kind(inum, ilist, numneigh, atom_kind.data(), nthreads, atom_thread,
-                        thread_next, thread_first, thread_atoms);
+  SPHSoil::deal_by_kind(inum, ilist, loop_pairs.data(), atom_kind.data(), nthreads,
+                        atom_thread, thread_next, thread_first, thread_atoms);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -49,6 +49,7 @@ class PairSPHSolidOMP : public PairSPHSolid, public ThrOMP {
   // the deal's working arrays (sph_deal.h), per listed atom: its kind (1: a pair on a wall),
   // its thread; and each thread's next free place
   std::vector<unsigned char> atom_kind;
+  std::vector<int> loop_pairs;    // per local atom, its pairs that the pair loops compute
   std::vector<int> atom_thread, thread_next;
 
   void deal_list_to_threads(int nthreads);
