@@ -291,5 +291,6 @@ double PairSPHSolidOMP::memory_usage()
   bytes += PairSPHSolid::memory_usage();
   bytes += (double) thread_rows.size() * thread_nmax * (first_pass_width + 1) * sizeof(double);
   bytes += (double) atom_thread.capacity() * (2 * sizeof(int) + sizeof(unsigned char));
+  bytes += (double) loop_pairs.capacity() * sizeof(int);
   return bytes;
 }
