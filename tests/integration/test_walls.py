@@ -9,14 +9,17 @@ import pytest
 
 from sphsoil.lammps_output import last_frame
 
-INPUT = """
+# the set-up both inputs start with: a block on a lattice of 1 mm, periodic along y
+PREAMBLE = """
 units           si
 atom_style      sph/solid
 atom_modify     map array
 comm_modify     vel yes
 boundary        s p s
 lattice         sc 1e-3 origin 0.5 0.5 0.5
-region          box block -3 6 0 4 -3 6
+"""
+
+INPUT = PREAMBLE + """region          box block -3 6 0 4 -3 6
 create_box      2 box
 region          soil block 0 6 INF INF 0 6
 region          side block -3 0 INF INF 0 6
@@ -69,14 +72,7 @@ def test_block_in_a_corner_is_its_own_mirror(lmp_run, interface):
     assert np.abs(s["c_s[3]"] - s["c_s[3]"][mirror]).max() <= 1e-8 * stress
 
 
-KEPT = """
-units           si
-atom_style      sph/solid
-atom_modify     map array
-comm_modify     vel yes
-boundary        s p s
-lattice         sc 1e-3 origin 0.5 0.5 0.5
-region          box block 0 8 0 4 -3 4
+KEPT = PREAMBLE + """region          box block 0 8 0 4 -3 4
 create_box      2 box
 region          soil block INF INF INF INF 0 4
 region          base block INF INF INF INF -3 0
