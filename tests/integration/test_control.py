@@ -94,8 +94,9 @@ def mould(lmp_run, law, name=None, **settings):
 def test_scaled_rate_cracks_the_mould_as_load_hold_does(lmp_run):
     """The 1000 Pa mould (h = 8 mm, dx = 1 mm) under the ratio that converges it: the scaled
     rate gives the count of load/hold within 1 and its mean gap within 10 %, cracks one after
-    another, stays near equilibrium once cracked, and dries in less simulated time, since it
-    loads while the layer settles."""
+    another, stays near equilibrium once cracked (at cracks.dat's 20 records; at 80, those
+    that fall while the first crack runs read 4.4 and 1.9 %: doc/desiccation.md), and dries in
+    less simulated time, since it loads while the layer settles."""
     series = {law: mould(lmp_run, law) for law in ("hold", "scale")}
     for law, d in series.items():
         first = np.argmax(d[:, 4] > 0)

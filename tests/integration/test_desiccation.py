@@ -138,6 +138,50 @@ def test_bad_mould_length_is_an_error(lmp_run, mould):
                                     "at most 999")
 
 
+def test_mould_width_is_an_option(lmp_run):
+    """`-var width` sets the 3D mould's width: the soil fills length x width x h at dx, and
+    the base plate reaches past the soil by its three virtual layers on every side."""
+    width, dx, h, length, layers = 0.005, 1e-3, 0.004, 0.1, 3
+    setup = MOULD_3D.read_text().split("# the drying:")[0]
+    lmp_run.script(setup + "write_dump all custom all.dump id type x y z "
+                   "modify format float %.17g\n",
+                   name="in.width", variables={"width": width, "dx": dx, "images": "no",
+                                               "dumps": "no"})
+    _, _, atoms = last_frame(lmp_run.workdir / "all.dump")
+    soil, base = atoms["type"] == 1, atoms["type"] == 2
+    columns = round(length / dx) * round(width / dx)
+    assert np.count_nonzero(soil) == columns * round(h / dx)
+    assert width - dx < atoms["y"][soil].max() < width and 0 < atoms["y"][soil].min() < dx
+    assert np.count_nonzero(base) == (round(length / dx) + 2 * layers) * (
+        round(width / dx) + 2 * layers) * layers
+    assert atoms["y"][base].max() == pytest.approx(atoms["y"][soil].max() + layers * dx)
+
+
+@pytest.mark.parametrize("mould", [MOULD_2D, MOULD_3D], ids=["2d", "3d"])
+def test_records_sets_how_often_cracks_dat_is_written(lmp_run, mould):
+    """`-var records N`: cracks.dat holds a record every 1/N of the ramp and settle time,
+    and N must be a positive multiple of 4."""
+    short = {"dx": 1e-3, "ramp": 0.005, "settle": 0.001, "strain": 0.01, "images": "no",
+             "dumps": "no", "procedure": "paper"}
+    for records in (20, 40):
+        folder = lmp_run.workdir / f"records{records}"
+        folder.mkdir()
+        lmp_run(mould, variables={**short, "records": records, "out": folder},
+                log=f"{folder}/log.lammps")
+        times = np.loadtxt(folder / "cracks.dat")[:, 0]
+        interval = (short["ramp"] + short["settle"]) / records
+        assert np.diff(times) == pytest.approx(interval, rel=0.02)
+    for records in (0, 6):
+        output = lmp_run(mould, variables={"records": records}, expect_error=True)
+        assert lammps_error(output) == (f"{mould.name}: records {records} must be a positive "
+                                        "multiple of 4")
+
+
+def test_bad_mould_width_is_an_error(lmp_run):
+    output = lmp_run(MOULD_3D, variables={"width": -0.01}, expect_error=True)
+    assert lammps_error(output) == f"{MOULD_3D.name}: width -0.01 must be positive"
+
+
 @pytest.mark.parametrize("mould", [MOULD_2D, MOULD_3D], ids=["2d", "3d"])
 def test_nonlocal_onset_reaches_the_damage(lmp_run, mould):
     """`-var nonlocal R` gives fix sph/damage its nonlocal onset (whose physics
@@ -223,7 +267,9 @@ def quasi_static_mould(lmp_run, ramp, tau=0):
 
 def test_quasi_static_drying_does_not_follow_the_loading_rate(lmp_run):
     """Two ramps a factor 4 apart crack the coarse 2D mould alike, and the layer stays near
-    equilibrium once it cracks: the kinetic energy under 1 % of the strain energy."""
+    equilibrium once it cracks: the kinetic energy under 1 % of the strain energy at each of
+    cracks.dat's 20 records (at 80 records, one that falls while the first crack runs reads
+    1.9 % under the faster ramp: doc/desiccation.md)."""
     series = {ramp: quasi_static_mould(lmp_run, ramp) for ramp in (0.05, 0.2)}
     for ramp, d in series.items():
         first = np.argmax(d[:, 4] > 0)
