@@ -177,6 +177,25 @@ def test_records_sets_how_often_cracks_dat_is_written(lmp_run, mould):
                                         "multiple of 4")
 
 
+def test_drying_ends_once_the_shrinkage_is_complete(lmp_run):
+    """Under the control the drying's last run stops within 10 steps of the shrinkage's
+    completion, where the settling starts: no drying run goes on with nothing to apply. The
+    records come every 2 steps here, so that the thermo output dates the completion."""
+    strain = 0.01
+    lmp_run(MOULD_2D, variables={"dx": 1e-3, "ramp": 0.02, "settle": 0.001, "strain": strain,
+                                 "records": 2000, "images": "no", "dumps": "no"})
+    runs = thermo_runs(lmp_run.workdir / "log.lammps")
+    *drying, settling = runs
+    assert all(run["f_dry"][-1] < strain for run in drying[:-1])
+    last = drying[-1]
+    complete = last["Step"][np.argmax(last["f_dry"] >= strain)]
+    print(f"{len(drying)} drying runs; the shrinkage complete by step {complete}, the last "
+          f"run stopped at {last['Step'][-1]}")
+    assert last["f_dry"][-1] == pytest.approx(strain)
+    assert last["Step"][-1] - complete <= 10
+    assert settling["Step"][0] == last["Step"][-1]
+
+
 def test_bad_mould_width_is_an_error(lmp_run):
     output = lmp_run(MOULD_3D, variables={"width": -0.01}, expect_error=True)
     assert lammps_error(output) == f"{MOULD_3D.name}: width -0.01 must be positive"
