@@ -70,6 +70,10 @@ def test_bar_breaks_in_one_band_at_the_strength(lmp_run):
 MOULD_TEST = {"ramp": 0.02, "settle": 0.005, "strain": 0.02, "images": "no", "procedure": "paper"}
 
 
+# a drying short enough to run in seconds, for the tests of the inputs' bookkeeping
+SHORT_MOULD = {"dx": 1e-3, "ramp": 0.005, "settle": 0.001, "strain": 0.01, "images": "no"}
+
+
 # what -var procedure paper stands for, given one by one
 PAPER_PROCEDURE = {"model": "brittle", "control": 0, "damping": 0, "gravity": "no", "tau": 0,
                    "hourglass": 0, "rest": 0}
@@ -78,7 +82,7 @@ PAPER_PROCEDURE = {"model": "brittle", "control": 0, "damping": 0, "gravity": "n
 def test_paper_procedure_is_its_settings(lmp_run):
     """-var procedure paper runs the mould exactly as its settings given one by one: the same
     record and the same particles, bit for bit."""
-    short = {"dx": 1e-3, "ramp": 0.005, "settle": 0.001, "strain": 0.01, "images": "no"}
+    short = SHORT_MOULD
     runs = {}
     for name, settings in (("switch", {"procedure": "paper"}), ("settings", PAPER_PROCEDURE)):
         folder = lmp_run.workdir / name
@@ -161,8 +165,7 @@ def test_mould_width_is_an_option(lmp_run):
 def test_records_sets_how_often_cracks_dat_is_written(lmp_run, mould):
     """`-var records N`: cracks.dat holds a record every 1/N of the ramp and settle time,
     and N must be a positive multiple of 4."""
-    short = {"dx": 1e-3, "ramp": 0.005, "settle": 0.001, "strain": 0.01, "images": "no",
-             "dumps": "no", "procedure": "paper"}
+    short = {**SHORT_MOULD, "dumps": "no", "procedure": "paper"}
     for records in (20, 40):
         folder = lmp_run.workdir / f"records{records}"
         folder.mkdir()
