@@ -432,3 +432,61 @@ TEST(ForceTerms, SplitCarriesTheDegradedStress)
   EXPECT_NEAR(terms[PTERM + 0], 5000.0 * inv, 1e-15);
   EXPECT_NEAR(terms[RTERM + XX], -0.3 * 5000.0 * inv, 1e-15);
 }
+
+TEST(CrackCut, DirectedCutLeavesThePairsAlongTheCrackPlane)
+{
+  // a particle that failed under a tension along x: its crack's plane is normal to x
+  const double normal[3] = {1.0, 0.0, 0.0};
+  const double across[3] = {-2.0, 0.0, 0.0}, diagonal[3] = {1.0, 1.0, 0.0};
+  const double steep[3] = {1.0, 2.0, 0.0}, steeper[3] = {1.0, 2.0, 2.0};
+  const double above[3] = {0.0, 1.0, 0.0}, beside[3] = {0.0, 1.0, -2.0};
+  EXPECT_EQ(directed_cut(0.7, normal, across), 0.7);     // either side of the plane
+  EXPECT_EQ(directed_cut(0.7, normal, diagonal), 0.7);
+  EXPECT_EQ(directed_cut(0.7, normal, steep), 0.7);      // 27 degrees off the plane
+  EXPECT_EQ(directed_cut(0.7, normal, steeper), 0.7);    // 19 degrees off it
+  EXPECT_EQ(directed_cut(0.7, normal, above), 0.0);      // along the crack's plane
+  EXPECT_EQ(directed_cut(0.7, normal, beside), 0.0);
+  // within 15 degrees of the plane
+  const double inside[3] = {std::sin(14.0 * M_PI / 180.0), std::cos(14.0 * M_PI / 180.0), 0.0};
+  const double outside[3] = {std::sin(16.0 * M_PI / 180.0), std::cos(16.0 * M_PI / 180.0), 0.0};
+  EXPECT_EQ(directed_cut(0.7, normal, inside), 0.0);
+  EXPECT_EQ(directed_cut(0.7, normal, outside), 0.7);
+  // no single normal (an equal biaxial tension): the whole cut, as under cut_along all
+  const double none[3] = {0.0, 0.0, 0.0};
+  EXPECT_EQ(directed_cut(0.7, none, above), 0.7);
+}
+
+TEST(LargestPrincipalDirection, AgreesWithJacobiAndIsZeroWhereRepeated)
+{
+  std::mt19937 gen(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 2000; trial++) {
+    double s[6], lambda[3], V[3][3], n[3];
+    for (double &c : s) c = 1e4 * u(gen);
+    eigen_decompose(s, lambda, V);
+    if (lambda[0] - lambda[1] < 1e-3 * 1e4) continue;    // well separated only
+    largest_principal_direction(s, false, n);
+    const double along = n[0] * V[0][0] + n[1] * V[1][0] + n[2] * V[2][0];
+    EXPECT_NEAR(std::fabs(along), 1.0, 1e-8);
+    // in the plane: the in-plane block's eigenvector, lying in the plane
+    const double planar[6] = {s[0], s[1], -5e4, s[3], 0.0, 0.0};
+    eigen_decompose(planar, lambda, V);
+    largest_principal_direction(planar, true, n);
+    EXPECT_EQ(n[2], 0.0);
+    const double in_plane = n[0] * V[0][0] + n[1] * V[1][0];
+    if (lambda[0] - lambda[1] > 1e-3 * 1e4) {
+      EXPECT_NEAR(std::fabs(in_plane), 1.0, 1e-8);
+    }
+  }
+  double n[3];
+  const double biaxial[6] = {3e3, 3e3, -1e3, 0.0, 0.0, 0.0};
+  largest_principal_direction(biaxial, false, n);
+  EXPECT_EQ(n[0] * n[0] + n[1] * n[1] + n[2] * n[2], 0.0);
+  largest_principal_direction(biaxial, true, n);
+  EXPECT_EQ(n[0] * n[0] + n[1] * n[1] + n[2] * n[2], 0.0);
+  // a tension along y with a little shear: about 4.8 degrees off y, in the plane
+  const double tilted[6] = {0.0, 4e3, 0.0, 340.0, 0.0, 0.0};
+  largest_principal_direction(tilted, true, n);
+  EXPECT_NEAR(std::atan2(n[0], n[1]) * 180.0 / M_PI, 0.5 * std::atan2(680.0, 4e3) * 180.0 / M_PI,
+              1e-10);
+}
