@@ -59,7 +59,8 @@ def run_case(lmp, args, h, dx, ramp, folder):
     return {"h": h, "dx": dx, "ramp": ramp, "positions": np.sort(positions),
             "cracks": int(last[2]), "spacing": last[3], "damaged": last[4],
             "uplift": last[5], "through": int(last[6]), "mean_gap": last[7], "spread": last[8],
-            "debonded": last[9], "wall": wall, "loop": sum(loop_times(folder / "log.lammps")),
+            "debonded": last[9], "base_cracked": last[11], "lifted": last[12], "wall": wall,
+            "loop": sum(loop_times(folder / "log.lammps")),
             "soil_particles": natoms}
 
 

@@ -14,7 +14,7 @@
 // to column.  A crack is a run of columns whose top cells are cracked; its depth is as far
 // down as its cluster reaches, and it runs through when that is the bottom row; it counts
 // from `depth` on; its position is the run's middle.  The base has let go under a column
-// whose bottom cell is cracked or has lifted by a quarter bin.
+// whose bottom cell is cracked or has lifted by a quarter bin; the two are also counted apart.
 // See doc/compute_sph_cracks.rst for the outputs.
 
 #include "compute_sph_cracks.h"
@@ -51,6 +51,8 @@ enum {
   GAP_SPREAD,
   DEBONDED_LENGTH,
   LONGEST_GAP,
+  BASE_CRACKED_LENGTH,
+  LIFTED_LENGTH,
   NVALUES
 };
 // per cell: particles, cracked particles, summed vertical displacement
@@ -273,9 +275,14 @@ void ComputeSPHCracks::count()
     const double *v = cell(c, r);
     return v[PARTICLES] > 0.0 ? v[UPLIFT] / v[PARTICLES] : 0.0;
   };
-  int debonded = 0;
-  for (int c = 0; c < ncolumns; c++)
-    if (cracked_cell(c, 0) || uplift(c, 0) > LIFTED * bin_width) debonded++;
+  // the base lets go where the soil's bottom cell cracks or lifts off it
+  int debonded = 0, base_cracked = 0, lifted = 0;
+  for (int c = 0; c < ncolumns; c++) {
+    const bool cracked = cracked_cell(c, 0), off = uplift(c, 0) > LIFTED * bin_width;
+    if (cracked || off) debonded++;
+    if (cracked) base_cracked++;
+    if (off) lifted++;
+  }
   label_clusters();
   // how deep the crack under the top of column c reaches; 0 where the top is intact
   auto depth = [this](int c) {
@@ -342,6 +349,8 @@ void ComputeSPHCracks::count()
   vector[GAP_SPREAD] = spread;
   vector[DEBONDED_LENGTH] = debonded * bin_width;
   vector[LONGEST_GAP] = longest;
+  vector[BASE_CRACKED_LENGTH] = base_cracked * bin_width;
+  vector[LIFTED_LENGTH] = lifted * bin_width;
 }
 
 /* ---------------------------------------------------------------------- */

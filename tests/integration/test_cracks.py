@@ -29,10 +29,10 @@ ROWS = 8    # particles through the thickness
 
 
 def measure(dim, columns_and_depths, debonded_columns=(), keywords="", cells=(), extra="",
-            damage_value=1.0, fix_cracked=False, outputs=""):
+            damage_value=1.0, fix_cracked=False, outputs="", lifted_columns=()):
     """Cracks of given depths (rows from the top) in given columns of a 40-column layer,
     columns whose bottom row is cracked, and single cells (column, row from the top), all
-    given the damage damage_value; returns the compute's vector and array, and with
+    given the damage damage_value, and columns lifted by 0.3 of a spacing; returns the compute's vector and array, and with
     fix_cracked the cracked particles that fix sph/damage "damage" of extra counts and the
     compute's per-atom share of strength lost of the particles given damage; outputs: commands
     after the compute."""
@@ -57,8 +57,10 @@ def measure(dim, columns_and_depths, debonded_columns=(), keywords="", cells=(),
         damage[(column == c) & (row_from_top == ROWS - 1)] = damage_value
     for c, r in cells:
         damage[(column == c) & (row_from_top == r)] = damage_value
+    for c in lifted_columns:
+        x[column == c, up] += 0.3e-3
     lmp.command("run 0")
-    vector = np.array([lmp.extract_compute("cracks", 0, 1)[k] for k in range(9)])
+    vector = np.array([lmp.extract_compute("cracks", 0, 1)[k] for k in range(11)])
     array = lmp.numpy.extract_compute("cracks", 0, 2).copy()
     if not fix_cracked:
         lmp.close()
@@ -72,10 +74,10 @@ def measure(dim, columns_and_depths, debonded_columns=(), keywords="", cells=(),
 
 @pytest.mark.parametrize("dim", [2, 3])
 def test_known_cracks_are_counted_exactly(dim):
-    # through at column 10, a top crack 3 rows deep at 25, through over columns 32-33, and
-    # the base let go under columns 0-2
+    # through at column 10, a top crack 3 rows deep at 25, through over columns 32-33, the
+    # base cracked under columns 0-2, and columns 2-3 and 38 lifted off it
     cracks = [(10, ROWS), (25, 3), (32, ROWS), (33, ROWS)]
-    vector, array = measure(dim, cracks, debonded_columns=(0, 1, 2))
+    vector, array = measure(dim, cracks, debonded_columns=(0, 1, 2), lifted_columns=(2, 3, 38))
     positions = np.array([10.5, 25.5, 33.0]) * 1e-3    # reference x of the run's middle
     gaps = np.diff(positions)
     print(f"{dim}D: vector {vector}\narray {array[:4]}")
@@ -84,8 +86,10 @@ def test_known_cracks_are_counted_exactly(dim):
     assert vector[4] == 2                                        # through the thickness
     assert vector[5] == pytest.approx(gaps.mean(), rel=1e-12)    # mean gap
     assert vector[6] == pytest.approx(gaps.std(), rel=1e-12)     # spread of the gaps
-    assert vector[7] == pytest.approx(6e-3, rel=1e-12)           # columns 0-2, 10, 32, 33
+    assert vector[7] == pytest.approx(8e-3, rel=1e-12)     # columns 0-3, 10, 32, 33, 38
     assert vector[8] == pytest.approx(gaps.max(), rel=1e-12)     # longest gap
+    assert vector[9] == pytest.approx(6e-3, rel=1e-12)     # cracked at the base: 0-2, 10, 32, 33
+    assert vector[10] == pytest.approx(3e-3, rel=1e-12)    # lifted: 2, 3, 38
     assert np.allclose(array[:3, 0], positions, rtol=1e-12)
     assert np.allclose(array[:3, 1], [1.0, 3 / ROWS, 1.0])
     assert np.array_equal(array[:3, 2], [1.0, 0.0, 1.0])
