@@ -55,14 +55,14 @@ enum { DAMAGED = 0, DAMAGED_FRACTION, CRACKED, DISSIPATED, NVALUES };
 /* ----------------------------------------------------------------------
    fix ID group sph/damage [model softening|brittle] [law linear|exponential]
        [strength types sigma_t] [strength_field d_name] [energy types G_f]
-       [energy_field d_name] [band factor] [cut yes|no|through] [cut_along all|normal]
-       [residual keep|release] [nonlocal R]
+       [energy_field d_name] [band factor] [cut yes|no] [residual keep|release]
+       [nonlocal R]
 ------------------------------------------------------------------------- */
 
 FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), model(Model::SOFTENING), law(SofteningLaw::LINEAR),
     band_factor(DEFAULT_BAND_FACTOR), cut_pairs(-1), see_through_own_cut(false),
-    cut_along_normal(false), effective_stress(0), keep_residual(false),
+    effective_stress(0), keep_residual(false),
     band_width(0.0), strength_field(nullptr), strength_index(-1), energy_field(nullptr),
     energy_index(-1), released(0.0), onset_radius(0.0), list(nullptr), pair(nullptr)
 {
@@ -124,14 +124,6 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
       if (cut_pairs < 0)
         error->all(FLERR, "Fix sph/damage: cut {} must be yes, no or through", arg[iarg + 1]);
       iarg += 2;
-    } else if (strcmp(arg[iarg], "cut_along") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage cut_along", error);
-      if (strcmp(arg[iarg + 1], "normal") == 0) cut_along_normal = true;
-      else if (strcmp(arg[iarg + 1], "all") == 0) cut_along_normal = false;
-      else
-        error->all(FLERR, "Fix sph/damage: cut_along {} must be 'all' or 'normal'",
-                   arg[iarg + 1]);
-      iarg += 2;
     } else if (strcmp(arg[iarg], "nonlocal") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage nonlocal", error);
       onset_radius = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -162,10 +154,6 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
     see_through_own_cut = model == Model::SOFTENING;
   }
   effective_stress = model == Model::SOFTENING;
-  // the crack's normal is that of the effective stress, which the paper's rule does not keep
-  if (cut_along_normal && (model != Model::SOFTENING || !cut_pairs))
-    error->all(FLERR, "Fix sph/damage: cut_along normal needs model softening with cut yes or "
-               "through: it directs the cut of a crack band by its effective stress");
 
   // the atoms' stress means one thing in a run: both models at once are refused
   for (auto &fix : modify->get_fix_by_style("^sph/damage")) {

@@ -49,9 +49,6 @@ class FixSPHDamage : public Fix {
   bool cuts_pairs() const { return cut_pairs; }
   // cut through: a cracked particle sees past its own cut (sph_crack.h's pair_weight)
   bool sees_through_own_cut() const { return see_through_own_cut; }
-  // cut_along normal: a particle's cut takes only the pairs within 60 degrees of its crack's
-  // normal (sph_crack.h's directed_cut)
-  bool cuts_along_normal() const { return cut_along_normal; }
   bool stress_is_effective() const { return effective_stress; }
   double strength_of(int) const;    // sigma_t of local atom i, valid after init()
   // the share of its strength local atom i of the group has lost: under the paper's rule its
@@ -67,7 +64,6 @@ class FixSPHDamage : public Fix {
   double band_factor;                     // l_c = band_factor * dp
   int cut_pairs;                          // cracks cut pair interactions
   bool see_through_own_cut;
-  bool cut_along_normal;                  // the cut takes the pairs along the crack's normal
   int effective_stress;                   // the atoms' stress is effective (crack band)
   bool keep_residual;                     // paper's rule: what a failed particle keeps
   std::vector<double> strength_overrides, energy_overrides;    // 0 where pair_coeff's is used

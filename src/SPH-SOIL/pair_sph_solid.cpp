@@ -70,16 +70,14 @@ constexpr int PAIR_BLOCK = 16;    // neighbours computed together in one SIMD lo
 // The force pass's packed neighbour values: one row of PAIR_BLOCK columns per quantity.
 // x_i - x_j, |x_i - x_j|^2, m_i m_j, rho_j, the force terms; v_i - v_j and the pair's mean
 // sound speed (viscosity); u_j, its gradient and the pair's hourglass modulus (hourglass
-// control); whether the pair may be cracked, c_j, the share of the pair the cuts of j and of
-// i take, and the crack field of j (cut pairs).
+// control); whether the pair may be cracked, c_j and the crack field of j (cut pairs).
 constexpr int PACK_DEL = 0, PACK_RSQ = 3, PACK_MASSES = 4, PACK_RHO = 5, PACK_TERMS = 6;
 constexpr int PACK_VELOCITY = PACK_TERMS + NTERMS, PACK_SOUND_SPEED = PACK_VELOCITY + 3;
 constexpr int PACK_DISPLACEMENT = PACK_SOUND_SPEED + 1;
 constexpr int PACK_DISPLACEMENT_GRADIENT = PACK_DISPLACEMENT + 3;
 constexpr int PACK_HOURGLASS_MODULUS = PACK_DISPLACEMENT_GRADIENT + NGRADIENT;
 constexpr int PACK_CUT_PAIR = PACK_HOURGLASS_MODULUS + 1, PACK_CUT = PACK_CUT_PAIR + 1;
-constexpr int PACK_TAKEN_BY_J = PACK_CUT + 1, PACK_TAKEN_BY_I = PACK_TAKEN_BY_J + 1;
-constexpr int PACK_CRACK_FIELD = PACK_TAKEN_BY_I + 1;
+constexpr int PACK_CRACK_FIELD = PACK_CUT + 1;
 constexpr int NPACKED = PACK_CRACK_FIELD + PairSPHSolid::NCRACK_FIELD;
 
 // the N values of lane k from rows row.. of a packed block, into a per-lane array that the
@@ -127,8 +125,7 @@ PairSPHSolid::PairSPHSolid(LAMMPS *lmp) :
     displacement(nullptr), hourglass_active(0), volume(nullptr),
     moments_current(0), scratch_holds(SCRATCH_EMPTY), last_gradient_step(-1), crack_flag(0),
     through_own_cut(0.0),
-    crack_active(0), effective_stress_flag(0), crack_cut(nullptr), crack_normal_flag(0),
-    crack_normal(nullptr), crack_field(nullptr),
+    crack_active(0), effective_stress_flag(0), crack_cut(nullptr), crack_field(nullptr),
     crack_zone(nullptr), crack_field_step(-1), comm_stage(COMM_TERMS),
     wall_groupbits(0), list_epoch(0), wall_pairs_build({-1, -1})
 {
@@ -170,7 +167,6 @@ PairSPHSolid::~PairSPHSolid()
   memory->destroy(crack_field);
   memory->destroy(crack_zone);
   memory->destroy(crack_cut);
-  memory->destroy(crack_normal);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -462,7 +458,7 @@ void PairSPHSolid::init_style()
   // fix sph/damage asks for cracks that cut pairs, and under the crack band model the atoms'
   // stress is their effective stress; each fix owns the strength of its atoms
   crack_flag = effective_stress_flag = 0;
-  int through_fixes = 0, cutting_fixes = 0, normal_fixes = 0;
+  int through_fixes = 0, cutting_fixes = 0;
   damage_fixes.clear();
   for (auto &fix : modify->get_fix_by_style("^sph/damage")) {
     auto damage_fix = dynamic_cast<FixSPHDamage *>(fix);
@@ -471,19 +467,13 @@ void PairSPHSolid::init_style()
     if (damage_fix->stress_is_effective()) effective_stress_flag = 1;
     cutting_fixes += damage_fix->cuts_pairs();
     through_fixes += damage_fix->sees_through_own_cut();
-    normal_fixes += damage_fix->cuts_along_normal();
   }
   // a pair of two groups' particles takes one rule
   if (through_fixes > 0 && through_fixes < cutting_fixes)
     error->all(FLERR, "Pair sph/solid: the fix sph/damage commands that cut pairs must all "
                "give cut through, or none");
-  if (normal_fixes > 0 && normal_fixes < cutting_fixes)
-    error->all(FLERR, "Pair sph/solid: the fix sph/damage commands that cut pairs must all "
-               "give cut_along normal, or none");
   through_own_cut = through_fixes > 0 ? 1.0 : 0.0;
-  crack_normal_flag = normal_fixes > 0 ? 1 : 0;
   if (crack_flag && !crack_field) nmax = 0;    // regrow with the crack arrays
-  if (crack_normal_flag && !crack_normal) nmax = 0;
   if (hourglass_on() && !correction_flag)
     error->all(FLERR, "Pair style sph/solid: hourglass needs gradient_correction yes, which "
                "makes the displacement gradient exact for a linear field");
@@ -492,9 +482,9 @@ void PairSPHSolid::init_style()
   first_pass_width = width;
   hourglass_active = 0;
   // first-pass sums and the density rate back; forward the force terms, density, damage and
-  // cut (and the crack's normal), and for the hourglass control the displacement gradient
+  // cut, and for the hourglass control the displacement gradient
   comm_reverse = first_pass_width + 1;
-  comm_forward = NTERMS + 3 + (crack_normal_flag ? 3 : 0) + (hourglass_on() ? NGRADIENT : 0);
+  comm_forward = NTERMS + 3 + (hourglass_on() ? NGRADIENT : 0);
   crack_active = 0;
 
   check_atoms();
@@ -579,7 +569,6 @@ void PairSPHSolid::grow_atom_arrays()
     memory->destroy(crack_field);
     memory->destroy(crack_zone);
     memory->destroy(crack_cut);
-    memory->destroy(crack_normal);
     crack_field_step = -1;
     memory->create(scratch, nmax, first_pass_width, "pair:scratch");
     memory->create(volume, nmax, "pair:volume");
@@ -588,7 +577,6 @@ void PairSPHSolid::grow_atom_arrays()
       memory->create(crack_field, nmax, NCRACK_FIELD, "pair:crack_field");
       memory->create(crack_zone, nmax, "pair:crack_zone");
       memory->create(crack_cut, nmax, "pair:crack_cut");
-      if (crack_normal_flag) memory->create(crack_normal, nmax, 3, "pair:crack_normal");
     }
   }
 }
@@ -884,7 +872,6 @@ void PairSPHSolid::update_crack_cuts(int from, int to)
     if (damage[i] > 0.0 && effective_stress_flag)
       for (const auto damage_fix : damage_fixes)
         if (mask[i] & damage_fix->groupbit) owner = damage_fix;
-    if (crack_normal_flag) crack_normal[i][0] = crack_normal[i][1] = crack_normal[i][2] = 0.0;
     if (!owner) {
       crack_cut[i] = damage[i];    // the paper's rule: a failed particle is a crack
       continue;
@@ -893,8 +880,6 @@ void PairSPHSolid::update_crack_cuts(int from, int to)
     if (planar) principal_in_plane(stress[i], largest, smallest);
     else largest = largest_principal(stress[i]);
     crack_cut[i] = crack_band_cut(damage[i], largest, owner->strength_of(i));
-    if (crack_normal_flag && crack_cut[i] > 0.0)
-      largest_principal_direction(stress[i], planar, crack_normal[i]);
   }
 }
 
@@ -1122,7 +1107,6 @@ void PairSPHSolid::gradient_pass(const int *atoms, int natoms, double **rows, do
   const double *cut = crack_cut;
   const double *zone = crack_zone;
   const double through = through_own_cut;
-  const double *normal = CRACK && crack_normal_flag ? crack_normal[0] : nullptr;
   // the hourglass control's sums: the displacement gradient and the soil's moment matrix
   const double *uf = HOURGLASS ? displacement[0] : nullptr;
 
@@ -1160,12 +1144,8 @@ void PairSPHSolid::gradient_pass(const int *atoms, int natoms, double **rows, do
         double to_j[3] = {0.0, 0.0, 0.0};
         for (int k = 0; k < DIM; k++) to_j[k] = -del[k];
         const double crossing = pair_crossing(i, j, to_j);
-        // what each particle's cut takes of this pair: all of it, or under cut_along
-        // normal its share along the particle's crack normal
-        const double taken_by_j = normal ? directed_cut(cut[j], normal + 3 * j, to_j) : cut[j];
-        const double taken_by_i = normal ? directed_cut(cut[i], normal + 3 * i, to_j) : cut[i];
-        const double weight_i = pair_weight(through * cut[i], taken_by_j, crossing);
-        const double weight_j = pair_weight(through * cut[j], taken_by_i, crossing);
+        const double weight_i = pair_weight(through * cut[i], cut[j], crossing);
+        const double weight_j = pair_weight(through * cut[j], cut[i], crossing);
         volume_j *= weight_i;
         mass_j *= weight_i;
         volume_ij *= weight_j;
@@ -1430,7 +1410,6 @@ void PairSPHSolid::force_pass(const int *atoms, int natoms, double **f, void *ta
   const double *zone = crack_zone;
   const double through = through_own_cut;
   const double *cut = crack_cut;
-  const double *normal = CRACK && crack_normal_flag ? crack_normal[0] : nullptr;
   const double *field = CRACK ? crack_field[0] : nullptr;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
@@ -1500,10 +1479,6 @@ void PairSPHSolid::force_pass(const int *atoms, int natoms, double **f, void *ta
           // pairs of two atoms in the crack zone may be cracked
           nb[PACK_CUT_PAIR][k] = cracked_i && zone[j] > 0.0 ? 1.0 : 0.0;
           nb[PACK_CUT][k] = cut[j];
-          // what each particle's cut takes of this pair (cut_along normal: its share along
-          // the particle's crack normal)
-          nb[PACK_TAKEN_BY_J][k] = normal ? directed_cut(cut[j], normal + 3 * j, del) : cut[j];
-          nb[PACK_TAKEN_BY_I][k] = normal ? directed_cut(cut_i, normal + 3 * i, del) : cut_i;
           const double *field_j = field + NCRACK_FIELD * j;
           for (int c = 0; c < NCRACK_FIELD; c++) nb[PACK_CRACK_FIELD + c][k] = field_j[c];
         }
@@ -1549,14 +1524,13 @@ void PairSPHSolid::force_pass(const int *atoms, int natoms, double **f, void *ta
           const double to_j[3] = {-del[0], -del[1], DIM == 3 ? -del[2] : 0.0};
           const bool cut_pair = nb[PACK_CUT_PAIR][k] > 0.0;
           const double cut_j = nb[PACK_CUT][k];
-          const double taken_by_j = nb[PACK_TAKEN_BY_J][k], taken_by_i = nb[PACK_TAKEN_BY_I][k];
           double field_j[NCRACK_FIELD];
           unpack<NCRACK_FIELD>(nb, PACK_CRACK_FIELD, k, field_j);
           const double crossing = crossing_cut(field_i, field_i[CRACK_LARGEST], field_j,
                                                field_j[CRACK_LARGEST], to_j);
-          const double weight_i = pair_weight(through * cut_i, taken_by_j, crossing);
-          const double weight_j = pair_weight(through * cut_j, taken_by_i, crossing);
-          const double weight_stabilised = 1.0 - max3(taken_by_i, taken_by_j, crossing);
+          const double weight_i = pair_weight(through * cut_i, cut_j, crossing);
+          const double weight_j = pair_weight(through * cut_j, cut_i, crossing);
+          const double weight_stabilised = 1.0 - max3(cut_i, cut_j, crossing);
           const double share_i = cut_pair ? weight_i : 1.0;
           const double share_j = cut_pair ? weight_j : 1.0;
           const double share_stabilised = cut_pair ? weight_stabilised : 1.0;
@@ -1714,11 +1688,7 @@ int PairSPHSolid::pack_forward_comm(int n, int *list, double *buf, int /*pbc_fla
     return m;
   }
   if (comm_stage == COMM_CUTS) {
-    for (int k = 0; k < n; k++) {
-      buf[m++] = crack_cut[list[k]];
-      if (crack_normal_flag)
-        for (int c = 0; c < 3; c++) buf[m++] = crack_normal[list[k]][c];
-    }
+    for (int k = 0; k < n; k++) buf[m++] = crack_cut[list[k]];
     return m;
   }
   if (comm_stage == COMM_DISPLACEMENT) {
@@ -1734,8 +1704,6 @@ int PairSPHSolid::pack_forward_comm(int n, int *list, double *buf, int /*pbc_fla
     if (crack_flag) {
       buf[m++] = atom->damage[j];
       buf[m++] = crack_active ? crack_cut[j] : 0.0;
-      if (crack_normal_flag)
-        for (int c = 0; c < 3; c++) buf[m++] = crack_active ? crack_normal[j][c] : 0.0;
     }
     if (hourglass_active)
       for (int c = 0; c < NGRADIENT; c++) buf[m++] = scratch[j][DISPLACEMENT_GRADIENT + c];
@@ -1754,11 +1722,7 @@ void PairSPHSolid::unpack_forward_comm(int n, int first, double *buf)
     return;
   }
   if (comm_stage == COMM_CUTS) {
-    for (int i = first; i < first + n; i++) {
-      crack_cut[i] = buf[m++];
-      if (crack_normal_flag)
-        for (int c = 0; c < 3; c++) crack_normal[i][c] = buf[m++];
-    }
+    for (int i = first; i < first + n; i++) crack_cut[i] = buf[m++];
     return;
   }
   if (comm_stage == COMM_DISPLACEMENT) {
@@ -1772,8 +1736,6 @@ void PairSPHSolid::unpack_forward_comm(int n, int first, double *buf)
     if (crack_flag) {
       atom->damage[i] = buf[m++];
       crack_cut[i] = buf[m++];
-      if (crack_normal_flag)
-        for (int c = 0; c < 3; c++) crack_normal[i][c] = buf[m++];
     }
     if (hourglass_active)
       for (int c = 0; c < NGRADIENT; c++) scratch[i][DISPLACEMENT_GRADIENT + c] = buf[m++];
@@ -1968,7 +1930,6 @@ double PairSPHSolid::memory_usage()
   bytes += (double) nmax * (first_pass_width + 1) * sizeof(double);
   if (hourglass_on()) bytes += (double) nmax * 3 * sizeof(double);
   if (crack_flag) bytes += (double) nmax * (NCRACK_FIELD + 2) * sizeof(double);
-  if (crack_normal) bytes += (double) nmax * 3 * sizeof(double);
   bytes += (double) (wall_group_atom.capacity() + wall_group_wall.capacity() +
                      wall_first.capacity() + wall_partners.capacity() + wall_count.capacity()) *
       sizeof(int);

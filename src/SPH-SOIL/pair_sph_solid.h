@@ -130,8 +130,6 @@ class PairSPHSolid : public Pair {
   int crack_active;                // some particle is damaged: the pair damages are on
   int effective_stress_flag;       // atoms carry their effective stress less d <.>+
   double *crack_cut;               // how much of its pairs a crack through the atom takes
-  int crack_normal_flag;           // cut_along normal: the cut takes the pairs along a normal
-  double **crack_normal;           // that normal, the largest principal effective stress's
   double **crack_field;            // gradient of the cut (3) and largest neighbouring cut
   double *crack_zone;              // > 0 where a pair of the atom can be cut
   bigint crack_field_step;         // step of the force pass that last computed the field

@@ -70,27 +70,6 @@ namespace SPHSoil {
     return towards & aligned ? (ma < mb ? ma : mb) : 0.0;
   }
 
-  // under cut_along normal a particle's cut leaves the pairs within 15 degrees of its
-  // crack's plane: on a lattice, those parallel to it.  A steeper pair reaches the far side
-  // of the plane through the particle, and the 60 degrees of the crossing rule would leave
-  // an open crack passing on 2 to 3 % of the traction through the pairs at 63 degrees.
-  constexpr double PLANE_SINE = 0.25881904510252074;    // sin 15 degrees
-
-  // Under cut_along normal, the share of a particle's cut c that pair (a, b) takes: all of
-  // it unless the pair lies along the plane of the particle's crack, normal to n (the
-  // direction of its largest principal effective stress), so that a layer of particles
-  // that fail under a tension along the layer keeps its pairs to the layers above and
-  // below.  n = 0 (no single direction: an equal biaxial tension) leaves the whole cut.
-  // del = x_b - x_a.
-  inline double directed_cut(double cut, const double normal[3], const double del[3])
-  {
-    const double along = normal[0] * del[0] + normal[1] * del[1] + normal[2] * del[2];
-    const double normal_sq = normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2];
-    const double del_sq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
-    constexpr double sin_sq = PLANE_SINE * PLANE_SINE;
-    return along * along < sin_sq * normal_sq * del_sq ? 0.0 : cut;
-  }
-
   // w_ab: the weight with which particle a sees b, of cut cut_other, across a crossing
   // cut crossing; seen_past is the share of its own cut a sees past (c_a under cut through,
   // 0 otherwise)

@@ -136,32 +136,6 @@ namespace SPHSoil {
     smallest = mean - radius;
   }
 
-  // Unit vector along the largest principal value of s: in the xy plane (planar, a 2D
-  // section's stresses) or in space.  Zero where that value is not simple, exceeding the
-  // next by less than DISTINCT_SHARE of the tensor's size, since then no single direction
-  // carries it (an equal biaxial tension; the closed-form value there is only good to the
-  // square root of round-off, which would pick a direction at random).
-  constexpr double DISTINCT_SHARE = 1e-6;
-  inline void largest_principal_direction(const double s[6], bool planar, double n[3])
-  {
-    n[0] = n[1] = n[2] = 0.0;
-    if (planar) {
-      const double radius = std::hypot(0.5 * (s[XX] - s[YY]), s[XY]);
-      const double size = std::fabs(s[XX]) + std::fabs(s[YY]) + std::fabs(s[XY]);
-      if (!(2.0 * radius > DISTINCT_SHARE * size)) return;
-      const double angle = 0.5 * std::atan2(2.0 * s[XY], s[XX] - s[YY]);
-      n[0] = std::cos(angle);
-      n[1] = std::sin(angle);
-      return;
-    }
-    double lambda[3], V[3][3];
-    eigen_decompose(s, lambda, V);
-    const double size = std::fabs(lambda[0]) > std::fabs(lambda[2]) ? std::fabs(lambda[0])
-                                                                    : std::fabs(lambda[2]);
-    if (!(lambda[0] - lambda[1] > DISTINCT_SHARE * size)) return;
-    for (int k = 0; k < 3; k++) n[k] = V[k][0];
-  }
-
   // Positive part of the in-plane block of s (xx, yy, xy); the other components of out are
   // zero.  Returns false when the block has no positive principal value.
   inline bool positive_part_in_plane(const double s[6], double out[6])

@@ -133,21 +133,6 @@ CASES = {
                                      "fix d1 a sph/damage model brittle strength 1 4000\n"
                                      "fix d2 b sph/damage strength 1 4000 energy 1 0.5"),
                           r"Fix sph/damage d2: fix sph/damage d1 runs the other model"),
-    "damage cut_along unknown": (dict(extra="fix dmg all sph/damage strength 1 4000 energy 1 0.5 "
-                                            "cut_along plane"),
-                                 r"Fix sph/damage: cut_along plane must be 'all' or 'normal'"),
-    "damage cut_along normal under the paper's rule": (
-        dict(extra="fix dmg all sph/damage model brittle strength 1 4000 cut yes cut_along normal"),
-        r"Fix sph/damage: cut_along normal needs model softening with cut yes or through"),
-    "damage cut_along normal without cuts": (
-        dict(extra="fix dmg all sph/damage strength 1 4000 energy 1 0.5 cut no cut_along normal"),
-        r"Fix sph/damage: cut_along normal needs model softening with cut yes or through"),
-    "damage cut_along disagreeing": (dict(extra="group a id 1:10\ngroup b id 11:64\n"
-                                                "fix d1 a sph/damage strength 1 4000 energy 1 0.5\n"
-                                                "fix d2 b sph/damage strength 1 4000 energy 1 0.5 "
-                                                "cut_along normal"),
-                                     r"Pair sph/solid: the fix sph/damage commands that cut pairs "
-                                     r"must all give cut_along normal, or none"),
     "damage nonlocal negative": (dict(extra="fix dmg all sph/damage strength 1 4000 energy 1 0.5 "
                                             "nonlocal -1e-3"),
                                  r"Fix sph/damage: nonlocal -1e-3 must be a radius >= 0"),

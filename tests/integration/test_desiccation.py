@@ -215,25 +215,8 @@ def test_nonlocal_onset_reaches_the_damage(lmp_run, mould):
     lmp_run.script(setup + "run 0\n", name="in.nonlocal",
                    variables={"nonlocal": 2e-3, "dx": 1e-3, "images": "no", "dumps": "no"})
     log = (lmp_run.workdir / "log.lammps").read_text()
-    assert re.search(r"^fix\s+damage soil sph/damage energy \* 0.02 cut_along all\s+nonlocal 0.002$",
-                     log, re.M)
+    assert re.search(r"^fix\s+damage soil sph/damage energy \* 0.02\s+nonlocal 0.002$", log, re.M)
     assert re.search(r"^comm_modify cutoff 0.0030", log, re.M)
-
-
-@pytest.mark.parametrize("mould", [MOULD_2D, MOULD_3D], ids=["2d", "3d"])
-def test_cut_along_reaches_the_damage(lmp_run, mould):
-    """`-var cut_along normal` gives fix sph/damage its cut_along (whose physics
-    test_fracture.py checks); under the paper's brittle rule it is an error."""
-    output = lmp_run(mould, variables={"cut_along": "normal", "model": "brittle"},
-                     expect_error=True)
-    assert lammps_error(output) == (f"{mould.name}: cut_along normal needs model softening "
-                                    "(the crack band)")
-    setup = mould.read_text().split("# the drying:")[0]
-    lmp_run.script(setup + "run 0\n", name="in.cut_along",
-                   variables={"cut_along": "normal", "dx": 1e-3, "images": "no", "dumps": "no"})
-    log = (lmp_run.workdir / "log.lammps").read_text()
-    assert re.search(r"^fix\s+damage soil sph/damage energy \* 0.02 cut_along normal\s+$", log,
-                     re.M)
 
 def mould_2d(lmp_run, h, nprocs=1):
     lmp_run(MOULD_2D, variables=dict(MOULD_TEST, h=h), nprocs=nprocs)

@@ -171,10 +171,10 @@ fix damage all sph/damage cut {cut}
 """
 
 
-def traction_across_crack(dim, cut, sigma, cracked=True, nprocs=1, sigma_yy=0.0):
-    """Force on the half x > 10 mm of a block with a uniform effective stress sigma_xx (and
-    sigma_yy) and (cracked) a fully damaged layer at x = 10.5 mm, per unit area: the traction
-    the layer passes on."""
+def traction_across_crack(dim, cut, sigma, cracked=True, nprocs=1):
+    """Force on the half x > 10 mm of a block with a uniform effective stress sigma_xx and
+    (cracked) a fully damaged layer at x = 10.5 mm, per unit area: the traction the layer
+    passes on."""
     from lammps import lammps
     lmp = lammps(cmdargs=["-screen", "none", "-log", "none", "-nocite"])
     lmp.commands_string(CRACKED_BLOCK.format(
@@ -186,7 +186,6 @@ def traction_across_crack(dim, cut, sigma, cracked=True, nprocs=1, sigma_yy=0.0)
     damage = lmp.numpy.extract_atom("damage", nelem=n)
     x = lmp.numpy.extract_atom("x", nelem=n, dim=3)
     stress[:, 0] = sigma
-    stress[:, 1] = sigma_yy
     if cracked:
         damage[np.abs(x[:, 0] - 0.0105) < 1e-6] = 1.0
     lmp.command("run 0")
@@ -216,33 +215,6 @@ def test_closed_crack_carries_compression(dim, rule):
     cracked = traction_across_crack(dim, rule, -SIGMA_T)
     print(f"{dim}D: a closed cracked layer passes on {cracked / intact:.4f} of the compression")
     assert cracked / intact == pytest.approx(1.0, abs=0.05)
-
-
-@pytest.mark.parametrize("dim", [3, 2])
-def test_crack_directed_by_its_normal_still_carries_no_tension(dim):
-    """Under cut_along normal a particle's cut leaves only the pairs along its crack's plane:
-    a layer that failed under the tension across it still passes none of it on."""
-    intact = traction_across_crack(dim, "through cut_along normal", SIGMA_T, cracked=False)
-    cut = traction_across_crack(dim, "through cut_along normal", SIGMA_T)
-    print(f"{dim}D, cut_along normal: the cracked layer passes on {cut / intact:.2e} of the "
-          "intact traction")
-    assert abs(cut / intact) < 0.01
-
-
-@pytest.mark.parametrize("dim", [3, 2])
-def test_crack_along_a_layer_keeps_the_pairs_across_it_under_cut_along_normal(dim):
-    """A layer whose particles failed under a tension along the layer (sigma_yy = 2 sigma_xx)
-    has cracks whose planes cross it: under cut_along normal its pairs along x, parallel to
-    those planes, still carry sigma_xx across the layer; under cut_along all the layer cuts
-    every pair, and passes nothing on (the bottom rows of the mould, doc/desiccation.md)."""
-    along_layer = {"sigma": SIGMA_T, "sigma_yy": 2.0 * SIGMA_T}
-    intact = traction_across_crack(dim, "through", cracked=False, **along_layer)
-    every_pair = traction_across_crack(dim, "through", **along_layer)
-    directed = traction_across_crack(dim, "through cut_along normal", **along_layer)
-    print(f"{dim}D: the layer passes on {every_pair / intact:.2e} of sigma_xx under "
-          f"cut_along all, {directed / intact:.3f} under cut_along normal")
-    assert abs(every_pair / intact) < 0.01
-    assert directed / intact > 0.1
 
 
 def test_fixes_that_cut_pairs_agree_on_cut_through(lmp_run):

@@ -130,27 +130,6 @@ def test_openmp_crack_band_agrees(lmp_run):
     assert_agrees(threaded, reference, "2 threads", damage=True)
 
 
-# the same crack band with cuts along each crack's normal: the normals reach the ghosts
-DIRECTED_CRACK_BAND = CRACK_BAND + " cut_along normal"
-
-
-def test_cut_along_normal_agrees_on_ranks_newton_and_threads(lmp_run):
-    reference = final_state(lmp_run, 1, "on", "yes", damage=DIRECTED_CRACK_BAND)
-    every_pair = final_state(lmp_run, 1, "on", "yes", damage=CRACK_BAND)
-    cracked = reference["c_s[11]"] >= 0.99
-    print(f"{cracked.sum()} cracked particles under cut_along normal, "
-          f"{(every_pair['c_s[11]'] >= 0.99).sum()} under cut_along all")
-    assert cracked.sum() > 0
-    # the normals act on this block: the state differs from the one that cuts every pair
-    assert np.abs(reference["xu"] - every_pair["xu"]).max() > 1e-6 * np.abs(every_pair["xu"]).max()
-    for nprocs, newton, grid in ((2, "on", "2 1 1"), (3, "on", "1 1 3"), (2, "off", "* * *")):
-        other = final_state(lmp_run, nprocs, newton, "yes", grid, damage=DIRECTED_CRACK_BAND)
-        assert_agrees(other, reference, (nprocs, newton, grid), damage=True)
-    threaded = final_state(lmp_run, 1, "on", "yes", damage=DIRECTED_CRACK_BAND,
-                           extra_args=("-sf", "omp", "-pk", "omp", "2"))
-    assert_agrees(threaded, reference, "2 threads", damage=True)
-
-
 # the same crack band with the nonlocal onset: its average reaches across ranks through the
 # ghosts of its own neighbour list
 NONLOCAL_CRACK_BAND = ("comm_modify cutoff 0.004\n"
