@@ -82,12 +82,11 @@ PAPER_PROCEDURE = {"model": "brittle", "control": 0, "damping": 0, "gravity": "n
 def test_paper_procedure_is_its_settings(lmp_run):
     """-var procedure paper runs the mould exactly as its settings given one by one: the same
     record and the same particles, bit for bit."""
-    short = SHORT_MOULD
     runs = {}
     for name, settings in (("switch", {"procedure": "paper"}), ("settings", PAPER_PROCEDURE)):
         folder = lmp_run.workdir / name
         folder.mkdir()
-        lmp_run(MOULD_2D, variables={**short, **settings, "out": folder},
+        lmp_run(MOULD_2D, variables={**SHORT_MOULD, **settings, "out": folder},
                 log=f"{folder}/log.lammps")
         runs[name] = [(folder / f).read_text() for f in ("cracks.dat", "soil.dump", "log.lammps")]
     # the commands the switch's run executed, variables substituted
