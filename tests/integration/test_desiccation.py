@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from conftest import EXAMPLES, lammps_error
+from plane_strain import BondedLayer
 from sphsoil.lammps_output import last_crack_positions, last_frame, thermo_runs
 
 E, NU, SIGMA_T = 4.0e6, 0.2, 4.0e3    # the paper's soil (Table 1)
@@ -103,6 +104,13 @@ def test_paper_procedure_is_its_settings(lmp_run):
 def test_unknown_procedure_is_an_error(lmp_run, mould):
     output = lmp_run(mould, variables={"procedure": "papers"}, expect_error=True)
     assert lammps_error(output) == f"{mould.name}: procedure papers must be quasistatic or paper"
+
+
+@pytest.mark.parametrize("mould", [MOULD_3D, MOULD_2D], ids=["3d", "2d"])
+def test_unknown_damage_model_is_an_error(lmp_run, mould):
+    output = lmp_run(mould, variables={"model": "softenning"}, expect_error=True)
+    assert lammps_error(output) == (f"{mould.name}: model softenning must be softening, "
+                                    "brittle or none")
 
 
 @pytest.mark.parametrize("mould", [MOULD_2D, MOULD_3D], ids=["2d", "3d"])
@@ -272,6 +280,75 @@ def test_base_holds_the_layer_without_slip(lmp_run):
     print(f"sideways movement, lowest row / top: {ratio:.3f}")
     assert ratio < 0.4
     assert d["z"].min() > 0.0
+
+
+# the elastic section on its bonded base: thickness, shrinkage, and how near the solution
+# its first two rows must move at dx = 1 and 0.5 mm
+BONDED_H, BONDED_SHRINKAGE = 0.008, 0.002
+BONDED_ROWS_WITHIN = {1e-3: 0.10, 0.5e-3: 0.03}
+
+
+def bonded_section(lmp_run, dx):
+    """The elastic 2D mould on its bonded base, with the example's pair and wall settings,
+    shrunk and left to settle: its first two rows' sideways displacement by reference x,
+    and the top row's reference x and vertical displacement."""
+    folder = lmp_run.workdir / f"dx{dx}"
+    folder.mkdir()
+    lmp_run(MOULD_2D, variables={"h": BONDED_H, "dx": dx, "model": "none", "tau": 0,
+                                 "strain": BONDED_SHRINKAGE, "ramp": 0.01, "settle": 0.02,
+                                 "rest": 0, "control": 0, "gravity": "no", "images": "no",
+                                 "out": folder}, log=f"{folder}/log.lammps")
+    _, _, d = last_frame(folder / "soil.dump")
+    x0, y0 = d["c_props[5]"], d["c_props[6]"]
+    rows = []
+    for k in range(2):
+        row = np.abs(y0 - (k + 0.5) * dx) < 0.1 * dx
+        order = np.argsort(x0[row])
+        rows.append((x0[row][order], d["c_displacement[1]"][row][order]))
+    top = np.abs(y0 - (BONDED_H - 0.5 * dx)) < 0.1 * dx
+    return rows, x0[top], d["c_displacement[2]"][top]
+
+
+def extrapolated_to_base(first, second, where):
+    """|u_x| extrapolated linearly from the rows at dx/2 and 3 dx/2 to the plane, over the
+    first row's, summed where asked."""
+    return np.abs(1.5 * first - 0.5 * second)[where].sum() / np.abs(first)[where].sum()
+
+
+def test_bonded_base_against_finite_elements(lmp_run):
+    """No slip at the base plane: the elastic section's first two rows move sideways as a
+    converged finite-element solution of the same bonded layer does (plane_strain.py), and
+    their displacement extrapolated to the base plane approaches the solution's at first
+    order in dx away from the ends.  The exact field itself does not extrapolate linearly to
+    zero (its profile is curved near the base, and singular at the corners), so the check
+    is against it rather than against zero.  Either of two settings fails it (measured,
+    doc/fix_sph_wall.rst): Bui et al.'s cap of the no-slip factor (beta_max 1.5) puts the
+    first row 60 to 70 % too far, and without the hourglass control the rows zigzag, the
+    first 21 to 23 % too far and the second 4 to 11 % short."""
+    length = 0.1
+    exact = BondedLayer(length, BONDED_H, 0.125e-3, E, NU, BONDED_SHRINKAGE)
+    excess = {}
+    for dx, within in BONDED_ROWS_WITHIN.items():
+        rows, x_top, settlement = bonded_section(lmp_run, dx)
+        far = np.abs(x_top - length / 2) < length / 4
+        assert settlement[far].mean() == pytest.approx(
+            exact.far_field_settlement(BONDED_H - 0.5 * dx), rel=0.01)
+        reference = [exact.displacement(x, np.full_like(x, (k + 0.5) * dx))[0]
+                     for k, (x, _) in enumerate(rows)]
+        shares = [np.abs(u).sum() / np.abs(ref).sum() for (_, u), ref in zip(rows, reference)]
+        # away from the ends' singular corners: h to 3 h from either end
+        from_end = np.minimum(rows[0][0], length - rows[0][0])
+        inside = (from_end > BONDED_H) & (from_end < 3 * BONDED_H)
+        sph = extrapolated_to_base(rows[0][1], rows[1][1], inside)
+        fem = extrapolated_to_base(*reference, inside)
+        whole = extrapolated_to_base(rows[0][1], rows[1][1], slice(None))
+        excess[dx] = sph - fem
+        print(f"dx = {1e3 * dx} mm: rows 1, 2 at {shares[0]:.3f}, {shares[1]:.3f} of the "
+              f"solution's; extrapolated to the base, h to 3 h from the ends, {sph:.3f} of the "
+              f"first row's against the solution's {fem:.3f}; over the whole length {whole:.3f}")
+        assert all(abs(share - 1) < within for share in shares)
+    assert excess[0.5e-3] < 0.05
+    assert excess[0.5e-3] < excess[1e-3] / 1.5
 
 
 # --- the quasi-static drying of the crack band under load/hold ------------------------------
