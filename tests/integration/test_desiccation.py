@@ -351,6 +351,69 @@ def test_bonded_base_against_finite_elements(lmp_run):
     assert excess[0.5e-3] < excess[1e-3] / 1.5
 
 
+# a strip of the 3D layer, periodic across a width of 4 dp, is the plane-strain section
+BONDED_STRIP = """
+units           si
+atom_style      sph/solid
+atom_modify     map array
+comm_modify     vel yes
+boundary        s p s
+lattice         sc ${dx} origin 0.5 0.5 0.5
+variable        margin equal 3*${dx}
+region          box block $(-v_margin) $(v_length+v_margin) 0 $(4*v_dx) $(-v_margin) ${h} units box
+create_box      2 box
+region          soil block 0 ${length} INF INF 0 ${h} units box
+region          base block INF INF INF INF $(-v_margin) 0.0 units box
+create_atoms    1 region soil
+create_atoms    2 region base
+group           soil type 1
+group           base type 2
+set             group all mass $(1330*v_dx^3)
+set             group all sph/rho 1330
+pair_style      sph/solid ${dx} hourglass 0.3
+pair_coeff      * * 4e6 0.2 1330
+neighbor        $(0.3*v_dx) bin
+neigh_modify    every 1 delay 0 check yes exclude group base base
+fix             integrate soil sph/solid cfl 0.3
+fix             base base sph/wall zlo 0.0
+fix             dry soil sph/shrink ramp time 0.01 strain ${shrinkage} rule paper
+fix             damp soil viscous $(1330*v_dx^3/0.02)
+timestep        $(0.9*f_integrate)
+compute         props soil property/atom x0 y0 z0
+compute         displacement soil displace/atom
+run             $(round(0.03/dt))
+write_dump      soil custom strip.dump id c_props[*] c_displacement[1] c_displacement[3]
+"""
+
+
+def test_bonded_base_in_3d_against_finite_elements(lmp_run):
+    """The same check in 3D, at dp = 1 mm on a layer 50 mm long: the strip's first two rows
+    within 15 % of the solution (measured 11.6 and 2.4 % beyond it; the 2D section's 9.1
+    and 2.7 % on the 100 mm mould) and the far-field settlement within 1 %."""
+    dx, length = 1e-3, 0.05
+    exact = BondedLayer(length, BONDED_H, 0.125e-3, E, NU, BONDED_SHRINKAGE)
+    lmp_run.script(BONDED_STRIP, variables={"dx": dx, "length": length, "h": BONDED_H,
+                                            "shrinkage": BONDED_SHRINKAGE})
+    _, _, d = last_frame(lmp_run.workdir / "strip.dump")
+    x0, y0, z0 = d["c_props[1]"], d["c_props[2]"], d["c_props[3]"]
+    ux, uz = d["c_displacement[1]"], d["c_displacement[3]"]
+    first_slice = np.abs(y0 - 0.5 * dx) < 0.1 * dx
+    shares = []
+    for k in range(2):
+        row = first_slice & (np.abs(z0 - (k + 0.5) * dx) < 0.1 * dx)
+        reference = exact.displacement(x0[row], z0[row])[0]
+        shares.append(np.abs(ux[row]).sum() / np.abs(reference).sum())
+        # periodic across the width: every slice moves alike
+        others = ~first_slice & (np.abs(z0 - (k + 0.5) * dx) < 0.1 * dx)
+        assert np.abs(ux[others]).sum() == pytest.approx(3 * np.abs(ux[row]).sum(), rel=1e-6)
+    top = np.abs(z0 - (BONDED_H - 0.5 * dx)) < 0.1 * dx
+    far = np.abs(x0 - length / 2) < length / 4
+    print(f"3D strip, dx = 1 mm: rows 1, 2 at {shares[0]:.3f}, {shares[1]:.3f} of the solution's")
+    assert all(abs(share - 1) < 0.15 for share in shares)
+    assert uz[top & far].mean() == pytest.approx(
+        exact.far_field_settlement(BONDED_H - 0.5 * dx), rel=0.01)
+
+
 # --- the quasi-static drying of the crack band under load/hold ------------------------------
 
 def quasi_static_mould(lmp_run, ramp, tau=0):
