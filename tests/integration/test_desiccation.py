@@ -274,7 +274,7 @@ def test_base_holds_the_layer_without_slip(lmp_run):
     lmp_run(MOULD_3D, variables={"ramp": 0.005, "settle": 0.002, "strain": 0.005,
                                  "images": "no", "procedure": "paper", "model": "none"})
     _, _, d = last_frame(lmp_run.workdir / "soil.dump")
-    z0, shift = d["c_props[7]"], d["x"] - d["c_props[5]"]
+    z0, shift = d["c_props[7]"], d["c_displacement[1]"]
     bottom, top = z0 <= z0.min() + 1e-9, z0 >= z0.max() - 1e-9
     ratio = np.abs(shift[bottom]).mean() / np.abs(shift[top]).mean()
     print(f"sideways movement, lowest row / top: {ratio:.3f}")
