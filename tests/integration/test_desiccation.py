@@ -351,7 +351,8 @@ def test_bonded_base_against_finite_elements(lmp_run):
     assert excess[0.5e-3] < excess[1e-3] / 1.5
 
 
-# a strip of the 3D layer, periodic across a width of 4 dp, is the plane-strain section
+# a strip of the 3D layer, periodic across a width of a few dp, is the plane-strain section
+STRIP_SLICES = 4
 BONDED_STRIP = """
 units           si
 atom_style      sph/solid
@@ -360,7 +361,7 @@ comm_modify     vel yes
 boundary        s p s
 lattice         sc ${dx} origin 0.5 0.5 0.5
 variable        margin equal 3*${dx}
-region          box block $(-v_margin) $(v_length+v_margin) 0 $(4*v_dx) $(-v_margin) ${h} units box
+region          box block $(-v_margin) $(v_length+v_margin) 0 $(v_slices*v_dx) $(-v_margin) ${h} units box
 create_box      2 box
 region          soil block 0 ${length} INF INF 0 ${h} units box
 region          base block INF INF INF INF $(-v_margin) 0.0 units box
@@ -393,7 +394,8 @@ def test_bonded_base_in_3d_against_finite_elements(lmp_run):
     dx, length = 1e-3, 0.05
     exact = BondedLayer(length, BONDED_H, 0.125e-3, E, NU, BONDED_SHRINKAGE)
     lmp_run.script(BONDED_STRIP, variables={"dx": dx, "length": length, "h": BONDED_H,
-                                            "shrinkage": BONDED_SHRINKAGE})
+                                            "shrinkage": BONDED_SHRINKAGE,
+                                            "slices": STRIP_SLICES})
     _, _, d = last_frame(lmp_run.workdir / "strip.dump")
     x0, y0, z0 = d["c_props[1]"], d["c_props[2]"], d["c_props[3]"]
     ux, uz = d["c_displacement[1]"], d["c_displacement[3]"]
@@ -405,7 +407,8 @@ def test_bonded_base_in_3d_against_finite_elements(lmp_run):
         shares.append(np.abs(ux[row]).sum() / np.abs(reference).sum())
         # periodic across the width: every slice moves alike
         others = ~first_slice & (np.abs(z0 - (k + 0.5) * dx) < 0.1 * dx)
-        assert np.abs(ux[others]).sum() == pytest.approx(3 * np.abs(ux[row]).sum(), rel=1e-6)
+        assert np.abs(ux[others]).sum() == pytest.approx(
+            (STRIP_SLICES - 1) * np.abs(ux[row]).sum(), rel=1e-6)
     top = np.abs(z0 - (BONDED_H - 0.5 * dx)) < 0.1 * dx
     far = np.abs(x0 - length / 2) < length / 4
     print(f"3D strip, dx = 1 mm: rows 1, 2 at {shares[0]:.3f}, {shares[1]:.3f} of the solution's")
