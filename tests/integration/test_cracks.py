@@ -33,9 +33,9 @@ def measure(dim, columns_and_depths, debonded_columns=(), keywords="", cells=(),
     """Cracks of given depths (rows from the top) in given columns of a 40-column layer,
     columns whose bottom row is cracked, and single cells (column, row from the top), all
     given the damage damage_value, and whole columns lifted by 0.3 of a spacing; returns
-    the compute's vector and array, and with fix_cracked the cracked particles that fix sph/damage "damage" of extra counts and the
-    compute's per-atom share of strength lost of the particles given damage; outputs: commands
-    after the compute."""
+    the compute's vector and array, and with fix_cracked the cracked particles that fix
+    sph/damage "damage" of extra counts and the compute's per-atom share of strength lost of
+    the particles given damage; outputs: commands after the compute."""
     from lammps import lammps
     lmp = lammps(cmdargs=["-screen", "none", "-log", "none", "-nocite"])
     if dim == 2:

@@ -309,6 +309,11 @@ def bonded_section(lmp_run, dx):
     return rows, x0[top], d["c_displacement[2]"][top]
 
 
+def share_of_solution(u, reference):
+    """A row's summed |u_x| over the solution's at the same points."""
+    return np.abs(u).sum() / np.abs(reference).sum()
+
+
 def extrapolated_to_base(first, second, where):
     """|u_x| extrapolated linearly from the rows at dx/2 and 3 dx/2 to the plane, over the
     first row's, summed where asked."""
@@ -335,7 +340,7 @@ def test_bonded_base_against_finite_elements(lmp_run):
             exact.far_field_settlement(BONDED_H - 0.5 * dx), rel=0.01)
         reference = [exact.displacement(x, np.full_like(x, (k + 0.5) * dx))[0]
                      for k, (x, _) in enumerate(rows)]
-        shares = [np.abs(u).sum() / np.abs(ref).sum() for (_, u), ref in zip(rows, reference)]
+        shares = [share_of_solution(u, ref) for (_, u), ref in zip(rows, reference)]
         # away from the ends' singular corners: h to 3 h from either end
         from_end = np.minimum(rows[0][0], length - rows[0][0])
         inside = (from_end > BONDED_H) & (from_end < 3 * BONDED_H)
@@ -404,7 +409,7 @@ def test_bonded_base_in_3d_against_finite_elements(lmp_run):
     for k in range(2):
         row = first_slice & (np.abs(z0 - (k + 0.5) * dx) < 0.1 * dx)
         reference = exact.displacement(x0[row], z0[row])[0]
-        shares.append(np.abs(ux[row]).sum() / np.abs(reference).sum())
+        shares.append(share_of_solution(ux[row], reference))
         # periodic across the width: every slice moves alike
         others = ~first_slice & (np.abs(z0 - (k + 0.5) * dx) < 0.1 * dx)
         assert np.abs(ux[others]).sum() == pytest.approx(
