@@ -13,7 +13,9 @@
 // Fix sph/solid advances the stress and calls update() after it each step.  With a nonlocal
 // onset (keyword nonlocal) an intact particle starts to crack only when the opening stress
 // averaged over a radius R reaches its strength (sph_damage.h); the average takes a full
-// neighbour list to R of its own, and fix sph/solid asks for it before update().
+// neighbour list to R of its own, and fix sph/solid asks for it before update().  With a
+// crack speed (keyword speed) the softening grows by at most speed dt / l_c a step
+// (sph_damage.h), and fix sph/shrink's control holds the load while a particle lags behind.
 
 #include "fix_sph_damage.h"
 
@@ -29,6 +31,7 @@
 #include "pair_sph_solid.h"
 #include "sph_elastic.h"
 #include "sph_input.h"
+#include "update.h"
 
 #include <cmath>
 #include <cstring>
@@ -49,14 +52,14 @@ constexpr double MAX_BAND_FACTOR = 100.0;
 constexpr double MIN_ONSET_RADIUS_SPACINGS = 2.0;
 // forwarded to ghosts for the nonlocal onset: the opening stress and the volume
 constexpr int NFORWARD = 2;
-enum { DAMAGED = 0, DAMAGED_FRACTION, CRACKED, DISSIPATED, NVALUES };
+enum { DAMAGED = 0, DAMAGED_FRACTION, CRACKED, DISSIPATED, CRACKING, NVALUES };
 }    // namespace
 
 /* ----------------------------------------------------------------------
    fix ID group sph/damage [model softening|brittle] [law linear|exponential]
        [strength types sigma_t] [strength_field d_name] [energy types G_f]
        [energy_field d_name] [band factor] [cut yes|no] [residual keep|release]
-       [nonlocal R]
+       [nonlocal R] [speed v]
 ------------------------------------------------------------------------- */
 
 FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
@@ -64,7 +67,8 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
     band_factor(DEFAULT_BAND_FACTOR), cut_pairs(-1), see_through_own_cut(false),
     effective_stress(0), keep_residual(false),
     band_width(0.0), strength_field(nullptr), strength_index(-1), energy_field(nullptr),
-    energy_index(-1), released(0.0), onset_radius(0.0), list(nullptr), pair(nullptr)
+    energy_index(-1), released(0.0), onset_radius(0.0), crack_speed(0.0), softened_bits(0),
+    list(nullptr), pair(nullptr)
 {
   if (!atom->style_match("sph/solid"))
     error->all(FLERR, "Fix sph/damage requires atom_style sph/solid");
@@ -131,6 +135,13 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "Fix sph/damage: nonlocal {} must be a radius >= 0 (0: local onset)",
                    arg[iarg + 1]);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "speed") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage speed", error);
+      crack_speed = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(crack_speed >= 0.0) || !std::isfinite(crack_speed))
+        error->all(FLERR, "Fix sph/damage: speed {} must be a crack speed >= 0 (0: no bound)",
+                   arg[iarg + 1]);
+      iarg += 2;
     } else if (strcmp(arg[iarg], "residual") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage residual", error);
       if (strcmp(arg[iarg + 1], "keep") == 0) keep_residual = true;
@@ -144,6 +155,9 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR, "Fix sph/damage: unknown keyword {}", arg[iarg]);
     }
   }
+  if (model == Model::BRITTLE && crack_speed > 0.0)
+    error->all(FLERR, "Fix sph/damage: 'speed' belongs to model softening (the paper's rule "
+               "fails a particle at once)");
   if (model == Model::SOFTENING && residual_given)
     error->all(FLERR, "Fix sph/damage: 'residual' belongs to model brittle; the softening "
                "model keeps the compressive part of a cracked particle's stress");
@@ -169,7 +183,7 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
   size_vector = NVALUES;
   global_freq = 1;
   extscalar = 0;
-  extlist = new int[NVALUES]{1, 0, 1, 1};
+  extlist = new int[NVALUES]{1, 0, 1, 1, 1};
   restart_global = 1;    // the energy the paper's rule has taken away
   comm_forward = NFORWARD;
 }
@@ -243,6 +257,7 @@ void FixSPHDamage::init()
   energy_index = energy_field ? find_positive_field("energy_field", energy_field) : -1;
   check_types_present();
   if (onset_radius > 0.0) init_nonlocal_onset();
+  softened_bits = 0;
 }
 
 /* ----------------------------------------------------------------------
@@ -392,6 +407,16 @@ void FixSPHDamage::check_types_present()
   }
 }
 
+/* ---------------------------------------------------------------------- */
+
+void FixSPHDamage::prepare_update(int integrated)
+{
+  // an atom of the group that no fix sph/solid integrates never softens: it must not count
+  // as cracking, or the control would wait for it
+  softened_bits |= integrated;
+  average_opening_stress(integrated);
+}
+
 /* ----------------------------------------------------------------------
    with a nonlocal onset, after the stress update of a step: the carried
    opening stress of the group averaged over R, for the intact local atoms
@@ -490,13 +515,14 @@ template <int DIM> void FixSPHDamage::soften_atoms(int from, int to, int integra
   double *damage = atom->damage;
   const int *type = atom->type;
   const int *mask = atom->mask;
+  const double growth = max_increment();
   for (int i = from; i < to; i++) {
     if (!(mask[i] & groupbit) || !(mask[i] & integrated)) continue;
     if (!may_start(i)) continue;
     if (strength_index < 0 && energy_index < 0)
-      damage[i] = soften<DIM>(bands[type[i]], stress[i], damage[i]);
+      damage[i] = soften_bounded<DIM>(bands[type[i]], stress[i], damage[i], growth);
     else
-      damage[i] = soften<DIM>(band_of(i), stress[i], damage[i]);
+      damage[i] = soften_bounded<DIM>(band_of(i), stress[i], damage[i], growth);
   }
 }
 
@@ -538,13 +564,49 @@ void FixSPHDamage::fail_atoms(int from, int to, int integrated)
 }
 
 /* ----------------------------------------------------------------------
+   under a crack speed, the damage one step may add
+------------------------------------------------------------------------- */
+
+double FixSPHDamage::max_increment() const
+{
+  // lmp->update: update() names this fix's own method
+  return crack_speed > 0.0 ? crack_speed * lmp->update->dt / band_width : HUGE_VAL;
+}
+
+/* ----------------------------------------------------------------------
+   whether local atom i of the group is still cracking: softened by update(),
+   its damage more than one step's growth behind what its stress calls for
+------------------------------------------------------------------------- */
+
+bool FixSPHDamage::lags(int i, const CrackBand &band) const
+{
+  if (!(atom->mask[i] & softened_bits)) return false;
+  const double d = atom->damage[i];
+  const double target = domain->dimension == 2 ? soften<2>(band, atom->smd_stress[i], d)
+                                               : soften<3>(band, atom->smd_stress[i], d);
+  return target - d > max_increment();
+}
+
+/* ---------------------------------------------------------------------- */
+
+bool FixSPHDamage::any_cracking()
+{
+  int cracking = 0, anywhere = 0;
+  const double *damage = atom->damage;
+  for (int i = 0; i < atom->nlocal && !cracking; i++)
+    if ((atom->mask[i] & groupbit) && damage[i] > 0.0 && lags(i, band_of(i))) cracking = 1;
+  MPI_Allreduce(&cracking, &anywhere, 1, MPI_INT, MPI_MAX, world);
+  return anywhere != 0;
+}
+
+/* ----------------------------------------------------------------------
    damaged (d > 0) and cracked particles of the group, and the energy the
    crack band has dissipated
 ------------------------------------------------------------------------- */
 
 void FixSPHDamage::count(double *totals)
 {
-  double local[NVALUES + 1] = {0.0, 0.0, 0.0, 0.0, 0.0}, all[NVALUES + 1];
+  double local[NVALUES + 1] = {0.0}, all[NVALUES + 1];
   const double *damage = atom->damage;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
@@ -559,6 +621,8 @@ void FixSPHDamage::count(double *totals)
     const CrackBand band = band_of(i);
     const double kappa = band.history(damage[i]);
     if (band.softened_share(kappa) >= CRACKED_SHARE) local[CRACKED] += 1.0;
+    // under a crack speed, a particle whose damage is still catching up with its stress
+    if (crack_speed > 0.0 && lags(i, band)) local[CRACKING] += 1.0;
     // per unit reference volume, the measure l_c is taken in: a cracked particle's current
     // volume grows with the crack's opening, which its continuity equation sees
     const double reference_volume =
@@ -586,7 +650,8 @@ double FixSPHDamage::compute_scalar()
    1: damaged particles, 2: their fraction, 3: cracked particles (those that
    have lost CRACKED_SHARE of their strength, strength_lost()),
    4: energy dissipated: by the crack band, or under the paper's rule the
-   elastic energy its failures took away
+   elastic energy its failures took away, 5: particles cracking, whose
+   damage lags what their stress calls for under a crack speed
 ------------------------------------------------------------------------- */
 
 double FixSPHDamage::compute_vector(int n)

@@ -41,15 +41,20 @@ class FixSPHDamage : public Fix {
   // bits integrated), once a step.
   bool scales_rate_by_damage() const { return model == Model::BRITTLE; }
   void update(int from, int to, int integrated);
-  // with a nonlocal onset, fix sph/solid calls this once a step, after the stress update and
-  // before update(): the opening stress of the group averaged over the radius
-  void average_opening_stress(int integrated);
+  // fix sph/solid calls this once a step, after the stress update and before update(), with
+  // the mask bits it integrates: with a nonlocal onset the opening stress of the group is
+  // averaged over the radius, and the atoms update() softens are noted for the crack count
+  void prepare_update(int integrated);
 
   // pair sph/solid reads how this fix's cracks cut pairs
   bool cuts_pairs() const { return cut_pairs; }
   // cut through: a cracked particle sees past its own cut (sph_crack.h's pair_weight)
   bool sees_through_own_cut() const { return see_through_own_cut; }
   bool stress_is_effective() const { return effective_stress; }
+  // under a crack speed: whether any particle of the group is still cracking, its damage
+  // behind what its stress calls for (collective)
+  bool bounds_crack_speed() const { return crack_speed > 0.0; }
+  bool any_cracking();
   double strength_of(int) const;    // sigma_t of local atom i, valid after init()
   // the share of its strength local atom i of the group has lost: under the paper's rule its
   // damage, under the crack band 1 - sigma / sigma_t of its band, its opening over the
@@ -76,6 +81,8 @@ class FixSPHDamage : public Fix {
   int energy_index;
   double released;                        // energy the paper's rule took away, this rank
   double onset_radius;                    // R of the nonlocal onset; 0: local
+  double crack_speed;                     // bound on a crack's speed; 0: none
+  int softened_bits;                      // mask bits of the atoms update() has softened
   class NeighList *list;                  // full, to R + skin (only with a nonlocal onset)
   std::vector<double> opening;            // carried opening stress, local and ghost atoms
   std::vector<double> volumes;            // m / rho in the group, else 0; local and ghost
@@ -89,7 +96,10 @@ class FixSPHDamage : public Fix {
   template <int DIM> void soften_atoms(int, int, int);
   void fail_atoms(int, int, int);
   bool may_start(int i) const;    // the nonlocal onset's gate for local atom i
+  double max_increment() const;
+  bool lags(int i, const SPHSoil::CrackBand &) const;
   void init_nonlocal_onset();
+  void average_opening_stress(int integrated);
   void count(double *);
 };
 

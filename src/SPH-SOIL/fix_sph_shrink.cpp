@@ -20,6 +20,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "fix_sph_damage.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
@@ -181,6 +182,11 @@ void FixSPHShrink::init()
   for (int t = 1; t <= atom->ntypes; t++)
     if (pair->material(t).youngs_modulus > 0.0)
       moduli[t] = shrinkage_modulus(rule, pair->material(t));
+  bounded_damage.clear();
+  for (auto &fix : modify->get_fix_by_style("^sph/damage")) {
+    auto damage = dynamic_cast<FixSPHDamage *>(fix);
+    if (damage && damage->bounds_crack_speed()) bounded_damage.push_back(damage);
+  }
   // the default hold: as long as the ramp
   if (max_hold < 0.0) max_hold = ramp_by_time ? ramp_length : ramp_length * update->dt;
 
@@ -305,7 +311,9 @@ void FixSPHShrink::end_of_step()
 {
   last_ratio = energy_ratio();
   update_mean_velocity();
-  const double share = withheld_share(law, last_ratio, kinetic_ratio);
+  // a crack that runs at a bounded speed releases little kinetic energy: the load waits for
+  // it to arrest, as it would at a fixed moisture
+  const double share = cracks_running() ? 1.0 : withheld_share(law, last_ratio, kinetic_ratio);
   if (share == 0.0) {
     withheld = 0.0;
   } else if (withheld == 0.0) {
@@ -318,6 +326,15 @@ void FixSPHShrink::end_of_step()
   } else {
     withheld = share;
   }
+}
+
+/* ---------------------------------------------------------------------- */
+
+bool FixSPHShrink::cracks_running()
+{
+  for (auto damage : bounded_damage)
+    if (damage->any_cracking()) return true;
+  return false;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -78,6 +78,9 @@ class FixSPHShrink : public Fix {
   bigint increment_step;      // step whose increment was last handed out
   double step_increment;
   class PairSPHSolid *pair;
+  // the damage fixes with a crack speed: the control also holds the load while a crack runs
+  std::vector<class FixSPHDamage *> bounded_damage;
+  bool cracks_running();
 
   double elapsed() const;
   double now() const;

@@ -218,7 +218,7 @@ void FixSPHSolid::advance_state()
   if (bad_density >= 0) report_blow_up(bad_density, "has a non-positive or non-finite density");
   if (bad_stress >= 0) report_blow_up(bad_stress, "has a non-finite stress");
   for (auto &dmg : damages) {
-    dmg->average_opening_stress(groupbit);
+    dmg->prepare_update(groupbit);
     damage_loop(dmg);
   }
 }

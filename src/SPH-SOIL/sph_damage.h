@@ -219,6 +219,50 @@ namespace SPHSoil {
     return d > damage ? d : damage;
   }
 
+  // A bound on the damage rate, a delay-damage model (Allix and Deu 1997) on the softening
+  // branch only.  The crack band alone lets a particle lose all of its strength in one step,
+  // so a crack runs at the speed of the stress waves and releases its energy as kinetic
+  // energy, whatever the loading rate.  Bounded, a particle's damage grows by at most
+  // max_increment = speed dt / l_c a step towards the value its stress calls for (soften):
+  // a band of width l_c takes at least l_c / speed to soften, and a crack runs no faster
+  // than about speed at any particle spacing.  The stress it carries, (1 - d) sigma_1, still
+  // never exceeds the strength: the damage is at least 1 - sigma_t / sigma_1, which the
+  // softening curve never passes, so a particle that cracks slowly carries the strength
+  // until its damage has caught up, and a torn particle is not loaded far past it.  A
+  // particle that unloads keeps the damage it reached, which stays the history.
+  inline double rate_bounded(double damage, double target, double max_increment,
+                             double at_strength)
+  {
+    const double grown = target - damage > max_increment ? damage + max_increment : target;
+    return grown > at_strength ? grown : at_strength;
+  }
+
+  // the damage at which a particle of largest principal effective stress sigma_1 carries
+  // its strength: 1 - sigma_t / sigma_1 past it, 0 below it
+  inline double damage_at_strength(double largest, double strength)
+  {
+    return largest > strength ? 1.0 - strength / largest : 0.0;
+  }
+
+  template <int DIM> inline double largest_opening_stress(const double effective[6])
+  {
+    if (DIM == 3) return largest_principal(effective);
+    double largest, smallest;
+    principal_in_plane(effective, largest, smallest);
+    return largest;
+  }
+
+  // soften, its growth bounded by max_increment
+  template <int DIM>
+  inline double soften_bounded(const CrackBand &band, const double effective[6], double damage,
+                               double max_increment)
+  {
+    const double target = soften<DIM>(band, effective, damage);
+    if (!(target - damage > max_increment)) return target;
+    return rate_bounded(damage, target, max_increment,
+                        damage_at_strength(largest_opening_stress<DIM>(effective), band.strength()));
+  }
+
   // ---------------------------------------------------------------------------------------
   // Nonlocal onset (the theory of critical distances, Taylor 2007): a particle may start to
   // crack only when the opening stress averaged over a material radius R around it reaches

@@ -141,6 +141,12 @@ CASES = {
                                           r"Fix sph/damage dmg: nonlocal radius 0\.005 needs ghost "
                                           r"atoms to 0\.006 .*beyond the communication cutoff 0\.003[0-9]*: add "
                                           r"'comm_modify cutoff 0\.006'"),
+    "damage crack speed negative": (dict(extra="fix dmg all sph/damage strength 1 4000 energy 1 0.5 "
+                                           "speed -1"),
+                                    r"Fix sph/damage: speed -1 must be a crack speed >= 0"),
+    "damage crack speed under the paper's rule": (dict(extra="fix dmg all sph/damage model brittle "
+                                                         "strength 1 4000 speed 1"),
+                                                  r"Fix sph/damage: 'speed' belongs to model softening"),
     "damage groups that overlap": (dict(extra="fix d1 all sph/damage model brittle strength 1 4000\n"
                                               "fix d2 all sph/damage model brittle strength 1 4000"),
                                    r"the groups of two sph/damage fixes share atoms"),

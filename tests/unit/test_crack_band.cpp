@@ -248,6 +248,69 @@ TEST(Soften, DamageFollowsTheLargestPrincipalEffectiveStress)
   EXPECT_NEAR(soften<2>(band, planar, 0.0), band.damage(6000.0 / E), 1e-12);
 }
 
+TEST(CrackSpeed, SofteningGrowsAtMostTheBoundAStepAndNeverCarriesMoreThanTheStrength)
+{
+  // a band 1 mm wide (G_f 0.02 J/m^2: kappa_f = 0.01) at twice its strength, whose crack band
+  // damage is 5/9; bounded to 0.01 a step (0.1 m/s, steps of 1e-4 s)
+  const CrackBand band(SofteningLaw::LINEAR, E, SIGMA_T, 0.02, 1e-3);
+  const double increment = 0.1 * 1e-4 / 1e-3;
+  const double axis[3] = {1.0, -2.0, 0.5};
+  const double principal[3] = {2.0 * SIGMA_T, 1000.0, -3000.0};
+  double Q[3][3], s[6];
+  rotation(axis, 0.4, Q);
+  rotated_diagonal(principal, Q, s);
+  const double target = soften<3>(band, s, 0.0);
+  ASSERT_NEAR(target, 5.0 / 9.0, 1e-12);
+  // the first step takes the damage at which it carries its strength, 1/2; then it softens
+  // by the bound a step to the crack band's value
+  double d = soften_bounded<3>(band, s, 0.0, increment);
+  EXPECT_NEAR(d, 0.5, 1e-12);
+  EXPECT_NEAR((1.0 - d) * 2.0 * SIGMA_T, SIGMA_T, 1e-9);
+  int steps = 1;
+  while (d < target && steps < 100) {
+    const double next = soften_bounded<3>(band, s, d, increment);
+    EXPECT_LE(next - d, increment * (1.0 + 1e-12));
+    d = next;
+    steps++;
+  }
+  EXPECT_EQ(steps, 7);    // 0.5, 0.51, ..., 0.55, then 5/9
+  EXPECT_EQ(d, target);
+  // a particle that unloads keeps its damage
+  const double below[3] = {0.5 * SIGMA_T, 0.0, 0.0};
+  rotated_diagonal(below, Q, s);
+  EXPECT_EQ(soften_bounded<3>(band, s, 0.3, increment), 0.3);
+  // 2D: the in-plane principal stress, not sigma_zz
+  const double planar[6] = {2.0 * SIGMA_T, 0.0, 9e4, 0.0, 0.0, 0.0};
+  EXPECT_NEAR(soften_bounded<2>(band, planar, 0.0, increment), 0.5, 1e-12);
+  // no bound: the crack band alone
+  EXPECT_EQ(soften_bounded<2>(band, planar, 0.0, HUGE_VAL), soften<2>(band, planar, 0.0));
+  // over both laws and a sweep of stresses: between the damage at the strength and the crack
+  // band's, never less than before, and the carried stress at most the strength
+  for (auto law : {SofteningLaw::LINEAR, SofteningLaw::EXPONENTIAL}) {
+    const CrackBand swept(law, E, SIGMA_T, 0.02, 1e-3);
+    for (double ratio = 0.5; ratio < 20.0; ratio *= 1.17) {
+      const double uniaxial[6] = {ratio * SIGMA_T, 0.0, 0.0, 0.0, 0.0, 0.0};
+      for (double before : {0.0, 0.2, 0.7}) {
+        const double full = soften<3>(swept, uniaxial, before);
+        const double next = soften_bounded<3>(swept, uniaxial, before, increment);
+        EXPECT_GE(next, before);
+        EXPECT_LE(next, full);
+        // the principal stress of the eigensolver: the given one to round-off
+        const double at_strength = damage_at_strength(ratio * SIGMA_T, SIGMA_T);
+        EXPECT_GE(next, at_strength - 1e-12);
+        EXPECT_LE((1.0 - next) * ratio * SIGMA_T, SIGMA_T * (1.0 + 1e-12));
+        // more than one step's growth only up to the damage at the strength
+        if (next > before + increment * (1.0 + 1e-12)) {
+          EXPECT_NEAR(next, at_strength, 1e-12);
+        }
+      }
+    }
+  }
+  EXPECT_EQ(rate_bounded(0.3, 0.9, 0.05, 0.0), 0.35);
+  EXPECT_EQ(rate_bounded(0.3, 0.9, 0.05, 0.6), 0.6);
+  EXPECT_EQ(rate_bounded(0.3, 0.33, 0.05, 0.0), 0.33);
+}
+
 TEST(NonlocalOnset, CarriedOpeningStressIsTheLargestPrincipalOfTheDegradedStress)
 {
   const double axis[3] = {-0.4, 1.0, 0.8};
