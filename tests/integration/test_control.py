@@ -1,7 +1,7 @@
 """The quasi-static control of fix sph/shrink: what each law withholds of the ramp's rate, the
 coarse 2D mould cracked alike under load/hold and under the scaled rate, and, with the
 hourglass control, under two ramps; the steady measure, blind to a drift and not to
-ringing."""
+ringing; and the hold while a crack runs at a bounded speed."""
 
 import numpy as np
 import pytest
@@ -79,6 +79,37 @@ def test_each_law_withholds_what_it_says(lmp_run, law):
     steps = thermo["Step"][1:]
     np.testing.assert_allclose(withheld[1:], 1.0 - applied[1:] / (steps * RAMP_STEP), rtol=1e-9,
                                atol=1e-12)
+
+
+@pytest.mark.parametrize("law", ["hold", "scale"])
+def test_control_holds_while_a_crack_runs_at_a_bounded_speed(lmp_run, law):
+    """The strip, shrunk past its strength with the damage's speed bounded: every check that
+    finds a particle still cracking (fix sph/damage's output 5) holds the shrinkage until the
+    next check, under either law; the checks that find none and the layer at rest load it
+    at the ramp's rate."""
+    cracking_strain = 4.0 * STRAIN
+    text = (STRIP.replace("@LAW@", law)
+            .replace(f"strain {STRAIN}", f"strain {cracking_strain}")
+            .replace("fix             weight", "fix             dmg soil sph/damage energy * 0.02 "
+                     "speed 0.05\nfix             weight")
+            .replace("thermo_style    custom step f_dry f_dry[2] f_dry[3]",
+                     "thermo_style    custom step f_dry f_dry[2] f_dry[3] f_dmg[5] f_dmg[1]")
+            .replace("run             600", f"run             {RAMP_STEPS}"))
+    lmp_run.script(text, name=f"in.cracking_{law}", log=f"log.cracking_{law}")
+    thermo = thermo_runs(lmp_run.workdir / f"log.cracking_{law}")[0]
+    applied, ratio, cracking = thermo["f_dry"], thermo["f_dry[2]"], thermo["f_dmg[5]"]
+    grown = np.diff(applied)
+    held = cracking[1:-1] > 0
+    at_rest = (cracking[1:-1] == 0) & (ratio[1:-1] <= RATIO)
+    print(f"law {law}: {np.sum(held)} of {held.size} checks found a crack running, "
+          f"{np.sum(at_rest)} the strip at rest; damaged at the end {thermo['f_dmg[1]'][-1]:.0f}")
+    assert np.sum(held) >= 5
+    # checks the kinetic measure alone would have let load: only the crack holds them
+    assert np.sum(held & (ratio[1:-1] <= RATIO)) >= 3
+    assert np.all(grown[1:][held] == 0.0)
+    assert np.sum(at_rest) >= 5
+    ramp_rate = cracking_strain / RAMP_STEPS
+    np.testing.assert_allclose(grown[1:][at_rest], EVERY * ramp_rate, rtol=1e-9)
 
 
 def mould(lmp_run, law, name=None, **settings):
@@ -163,6 +194,35 @@ def test_two_ramps_space_the_cracks_alike_on_500_pa(lmp_run):
     series, _ = two_ramp_moulds(lmp_run)
     fast, slow = series[0.05][-1], series[0.2][-1]
     assert slow[3] == pytest.approx(fast[3], rel=0.10)
+
+
+def test_cracks_at_a_bounded_speed_keep_the_drying_near_equilibrium(lmp_run):
+    """With a crack speed (fix sph/damage speed 0.3 m/s), under which the control holds the
+    shrinkage while a crack runs, the 1000 Pa mould (h = 8 mm, dx = 1 mm, the strength field
+    of seed 1, the 2D example's hourglass control and scaled rate) stays
+    near equilibrium at each of 80 records after the first crack (kinetic under 1 % of
+    the strain energy: 0.43 % measured), where the unbounded crack band reads 1.8 % as its
+    first cracks run; and it cracks as the unbounded drying does under a ramp 4 times
+    slower: the same count, each crack within 1.5 mm."""
+    common = dict(weibull=10, seed=1, hourglass=0.3, records=80, dumps="no")
+    runs = {"bounded": dict(speed=0.3), "unbounded": dict(speed=0),
+            "slow ramp": dict(speed=0, ramp=0.2)}
+    found = {}
+    for name, settings in runs.items():
+        folder = name.replace(" ", "_")
+        d = mould(lmp_run, "scale", name=folder, **common, **settings)
+        first = np.argmax(d[:, 4] > 0)
+        where = np.sort(last_crack_positions(lmp_run.workdir / folder / "crack_positions.dat")[:, 0])
+        found[name] = (d[first:, 10].max(), where)
+        print(f"{name}: {d[-1, 2]:.0f} cracks at {np.round(1e3 * where, 2)} mm, largest kinetic/"
+              f"strain energy after the first damage {found[name][0]:.2e}, dried at "
+              f"t = {d[np.argmax(d[:, 1] >= 0.05 * (1.0 - 1e-9)), 0]:.4f} s")
+        assert d[-1, 1] == pytest.approx(0.05)
+    assert found["unbounded"][0] > 0.01, "the unbounded run shows no transient to remove"
+    assert found["bounded"][0] < 0.01
+    bounded, slow = found["bounded"][1], found["slow ramp"][1]
+    assert len(bounded) == len(slow) >= 2
+    np.testing.assert_allclose(bounded, slow, atol=1.5e-3)
 
 
 # a free 2D block, no base, no gravity, no damping: it shrinks and rings alike whether it

@@ -129,6 +129,38 @@ def test_brittle_rule_energy_scales_with_the_spacing(lmp_run):
     assert energies[RESOLUTIONS[0]] < 0.1 * G_F
 
 
+def test_crack_speed_delays_the_softening_and_never_the_strength(lmp_run):
+    """fix sph/damage's speed v bounds the softening, d growing by at most v dt / l_c a step
+    past the damage at which a particle carries its strength (the unit test checks the
+    steps), so the stress a particle carries never passes its strength. On the bar at
+    dx = 1 mm: at 1 m/s, faster than its crack, it peaks and dissipates as the unbounded bar
+    (G_f within 5 %); at 0.1 m/s, slower, particles stay cracking for tens of outputs, the
+    bar holds its peak longer (down to 70 % of it at 39.4 against 30.3 um of elongation),
+    and takes at least G_f. Its peak stays the unbounded bar's, where a bound on the damage
+    alone let it pass the strength by 24 % and take twice G_f."""
+    free = pull(lmp_run, 1e-3, time=0.04)
+    free_70 = post_peak_elongations(free["t"])[0]
+    for speed in (1.0, 0.1):
+        r = pull(lmp_run, 1e-3, time=0.04, crack=speed)
+        t = r["t"]
+        outputs = int(np.sum(t["f_damage[5]"] > 0))
+        at_70 = post_peak_elongations(t)[0]
+        print(f"crack speed {speed} m/s: peak {t['v_sigma'].max():.1f} Pa (unbounded "
+              f"{free['t']['v_sigma'].max():.1f}), dissipated {r['dissipated'] / G_F:.3f} G_f, "
+              f"cracking at {outputs} outputs, 70 % of the peak at {1e6 * at_70:.1f} um "
+              f"(unbounded {1e6 * free_70:.1f})")
+        assert t["v_sigma"].max() == pytest.approx(free["t"]["v_sigma"].max(), rel=2e-3)
+        assert abs(t["v_sigma"][-1]) < 0.05 * WEAK, "the bar is not broken"
+        assert outputs > 0 and t["f_damage[5]"][-1] == 0
+        assert free["t"]["f_damage[5]"].max() == 0
+        if speed == 1.0:
+            assert r["dissipated"] == pytest.approx(G_F, rel=0.05)
+        else:
+            assert outputs >= 10
+            assert r["dissipated"] > 0.95 * G_F
+            assert at_70 > free_70 + 5e-6
+
+
 def test_broken_bar_pulled_on_dissipates_nothing_more(lmp_run):
     """Once the crack is open the bar carries nothing, so pulling its pieces further apart
     does no work and softens nothing: both accounts of the energy stay where they are.
