@@ -212,17 +212,20 @@ def test_bad_mould_width_is_an_error(lmp_run):
 
 
 @pytest.mark.parametrize("mould", [MOULD_2D, MOULD_3D], ids=["2d", "3d"])
-def test_nonlocal_onset_reaches_the_damage(lmp_run, mould):
+def test_nonlocal_onset_and_crack_speed_reach_the_damage(lmp_run, mould):
     """`-var nonlocal R` gives fix sph/damage its nonlocal onset (whose physics
-    test_fracture.py checks) with the ghosts it needs; a negative radius is an error."""
+    test_fracture.py checks) with the ghosts it needs; a negative radius is an error.
+    `-var speed v` gives it its crack speed (test_fracture.py and test_control.py)."""
     output = lmp_run(mould, variables={"nonlocal": "-1e-3"}, expect_error=True)
     assert lammps_error(output) == (f"{mould.name}: nonlocal -1e-3 must be a radius (m), or 0 "
                                     "for none")
     setup = mould.read_text().split("# the drying:")[0]
     lmp_run.script(setup + "run 0\n", name="in.nonlocal",
-                   variables={"nonlocal": 2e-3, "dx": 1e-3, "images": "no", "dumps": "no"})
+                   variables={"nonlocal": 2e-3, "speed": 0.3, "dx": 1e-3, "images": "no",
+                              "dumps": "no"})
     log = (lmp_run.workdir / "log.lammps").read_text()
-    assert re.search(r"^fix\s+damage soil sph/damage energy \* 0.02\s+nonlocal 0.002$", log, re.M)
+    assert re.search(r"^fix\s+damage soil sph/damage energy \* 0.02\s+nonlocal 0.002 speed 0.3$",
+                     log, re.M)
     assert re.search(r"^comm_modify cutoff 0.0030", log, re.M)
 
 def mould_2d(lmp_run, h, nprocs=1):
