@@ -202,21 +202,13 @@ namespace SPHSoil {
       for (int c = 0; c < 6; c++) nominal[c] -= damage * tensile[c];
   }
 
-  // The damage of one particle after its effective stress was advanced: d never decreases
-  // and follows the largest principal effective stress.  The Gershgorin bound skips every
-  // particle whose stress cannot exceed the strength.
-  template <int DIM> inline double soften(const CrackBand &band, const double effective[6], double damage)
+  // the largest principal stress; in 2D the in-plane one
+  template <int DIM> inline double largest_opening_stress(const double s[6])
   {
+    if (DIM == 3) return largest_principal(s);
     double largest, smallest;
-    if (DIM == 2) {
-      principal_in_plane(effective, largest, smallest);
-      if (largest <= band.strength()) return damage;
-    } else {
-      if (max_eigenvalue_bound(effective) <= band.strength()) return damage;
-      largest = largest_principal(effective);
-    }
-    const double d = band.damage(largest / band.youngs_modulus());
-    return d > damage ? d : damage;
+    principal_in_plane(s, largest, smallest);
+    return largest;
   }
 
   // A bound on the damage rate, a delay-damage model (Allix and Deu 1997) on the softening
@@ -244,23 +236,27 @@ namespace SPHSoil {
     return largest > strength ? 1.0 - strength / largest : 0.0;
   }
 
-  template <int DIM> inline double largest_opening_stress(const double effective[6])
-  {
-    if (DIM == 3) return largest_principal(effective);
-    double largest, smallest;
-    principal_in_plane(effective, largest, smallest);
-    return largest;
-  }
-
-  // soften, its growth bounded by max_increment
+  // The damage of one particle after its effective stress was advanced: d never decreases
+  // and follows the largest principal effective stress, growing by at most max_increment
+  // (HUGE_VAL: the crack band alone).  The Gershgorin bound skips every particle whose
+  // stress cannot exceed the strength.
   template <int DIM>
   inline double soften_bounded(const CrackBand &band, const double effective[6], double damage,
                                double max_increment)
   {
-    const double target = soften<DIM>(band, effective, damage);
+    if (DIM == 3 && max_eigenvalue_bound(effective) <= band.strength()) return damage;
+    const double largest = largest_opening_stress<DIM>(effective);
+    if (largest <= band.strength()) return damage;
+    const double d = band.damage(largest / band.youngs_modulus());
+    const double target = d > damage ? d : damage;
     if (!(target - damage > max_increment)) return target;
     return rate_bounded(damage, target, max_increment,
-                        damage_at_strength(largest_opening_stress<DIM>(effective), band.strength()));
+                        damage_at_strength(largest, band.strength()));
+  }
+
+  template <int DIM> inline double soften(const CrackBand &band, const double effective[6], double damage)
+  {
+    return soften_bounded<DIM>(band, effective, damage, HUGE_VAL);
   }
 
   // ---------------------------------------------------------------------------------------
@@ -279,9 +275,7 @@ namespace SPHSoil {
   template <int DIM>
   inline double carried_opening_stress(const double stress[6], double damage, bool effective)
   {
-    double largest, smallest;
-    if (DIM == 2) principal_in_plane(stress, largest, smallest);
-    else largest = largest_principal(stress);
+    double largest = largest_opening_stress<DIM>(stress);
     if (effective && largest > 0.0) largest *= 1.0 - damage;
     return largest;
   }
