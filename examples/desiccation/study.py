@@ -59,7 +59,9 @@ def run_case(lmp, args, h, dx, ramp, folder):
     return {"h": h, "dx": dx, "ramp": ramp, "positions": np.sort(positions),
             "cracks": int(last[2]), "spacing": last[3], "damaged": last[4],
             "uplift": last[5], "through": int(last[6]), "mean_gap": last[7], "spread": last[8],
-            "debonded": last[9], "base_cracked": last[11], "lifted": last[12], "wall": wall,
+            "debonded": last[9], "base_cracked": last[11], "lifted": last[12],
+            "lane_cracks": last[13], "lane_spacing": last[14], "lane_through": last[15],
+            "lane_mean_gap": last[16], "lane_spread": last[17], "wall": wall,
             "loop": sum(loop_times(folder / "log.lammps")),
             "soil_particles": natoms}
 
@@ -147,12 +149,14 @@ def write_thickness_table(args, dx, ramp, tag, rows, doc):
                 "Measures of `compute sph/cracks` (see doc/compute_sph_cracks.rst) at the end of "
                 "the run, 5 % shrinkage.\n\n")
         f.write("| h (mm) | particles | cracks | through | mean gap (mm) | gap spread (mm) | "
-                "spacing (mm) | spacing / h | cracked fraction | tip uplift (mm) | "
-                "debonded (mm) | wall time (s) |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n")
+                "spacing (mm) | spacing / h | cracks per lane | mean gap along lanes (mm) | "
+                "cracked fraction | tip uplift (mm) | debonded (mm) | wall time (s) |\n"
+                "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
         for r in rows:
             f.write(f"| {r['h'] * 1e3:g} | {r['soil_particles']} | {r['cracks']} | "
                     f"{r['through']} | {r['mean_gap'] * 1e3:.2f} | {r['spread'] * 1e3:.2f} | "
                     f"{r['spacing'] * 1e3:.2f} | {r['spacing'] / r['h']:.2f} | "
+                    f"{r['lane_cracks']:.2f} | {r['lane_mean_gap'] * 1e3:.2f} | "
                     f"{r['damaged']:.3f} | {r['uplift'] * 1e3:.3f} | {r['debonded'] * 1e3:.1f} | "
                     f"{r['wall']:.0f} |\n")
         f.write(f"\n![trend](images/{plot.name})\n\n")
@@ -179,8 +183,9 @@ def write_convergence_table(args, sets, results, doc):
                 + (f" --set {' '.join(args.set)}" if args.set else "") + "`.\n"
                 "Measures of `compute sph/cracks` at the end of the run, 5 % shrinkage.\n\n")
         f.write("| h (mm) | dx (mm) | ramp (s) | particles | cracks | through | cracks at (mm) | "
-                "mean gap (mm) | gap spread (mm) | debonded (mm) | cracked fraction | "
-                "wall time (s) |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n")
+                "mean gap (mm) | gap spread (mm) | cracks per lane | mean gap along lanes (mm) | "
+                "debonded (mm) | cracked fraction | wall time (s) |\n"
+                "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
         for h in args.h:
             for dx in spacings:
                 for ramp in ramps:
@@ -189,6 +194,7 @@ def write_convergence_table(args, sets, results, doc):
                     f.write(f"| {h * 1e3:g} | {dx * 1e3:g} | {ramp:g} | {r['soil_particles']} | "
                             f"{r['cracks']} | {r['through']} | {where} | "
                             f"{r['mean_gap'] * 1e3:.2f} | {r['spread'] * 1e3:.2f} | "
+                            f"{r['lane_cracks']:.2f} | {r['lane_mean_gap'] * 1e3:.2f} | "
                             f"{r['debonded'] * 1e3:.1f} | {r['damaged']:.3f} | {r['wall']:.0f} |\n")
         pairs = []
         if len(spacings) > 1:
@@ -211,6 +217,11 @@ def write_convergence_table(args, sets, results, doc):
                 if len(a["positions"]) == len(b["positions"]) and len(a["positions"]):
                     shift = np.max(np.abs(a["positions"] - b["positions"]))
                     line += f", the largest shift of a crack {1e3 * shift:.2f} mm"
+                line += f"; along lanes {a['lane_cracks']:.2f} and {b['lane_cracks']:.2f} cracks"
+                if b["lane_mean_gap"] > 0:
+                    change = abs(a["lane_mean_gap"] - b["lane_mean_gap"]) / b["lane_mean_gap"]
+                    line += (f", mean gap {a['lane_mean_gap'] * 1e3:.2f} and "
+                             f"{b['lane_mean_gap'] * 1e3:.2f} mm ({100 * change:.0f} %)")
                 f.write(line + "\n")
     print(f"wrote {table}")
 

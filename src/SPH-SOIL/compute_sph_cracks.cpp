@@ -15,6 +15,10 @@
 // down as its cluster reaches, and it runs through when that is the bottom row; it counts
 // from `depth` on; its position is the run's middle.  The base has let go under a column
 // whose bottom cell is cracked or has lifted by a quarter bin; the two are also counted apart.
+// In 3D the same count runs again along each lane, a bin wide, across the width, on cells
+// that touch across lanes too: a crack that wanders across the width, as in a mould wider
+// than the layer is thick, cracks few of each whole-width column's particles, but crosses
+// every lane, as it crosses an experimenter's scan line (the line-intercept count).
 // See doc/compute_sph_cracks.rst for the outputs.
 
 #include "compute_sph_cracks.h"
@@ -53,6 +57,11 @@ enum {
   LONGEST_GAP,
   BASE_CRACKED_LENGTH,
   LIFTED_LENGTH,
+  LANE_CRACKS,
+  LANE_SPACING,
+  LANE_THROUGH_CRACKS,
+  LANE_MEAN_GAP,
+  LANE_GAP_SPREAD,
   NVALUES
 };
 // per cell: particles, cracked particles, summed vertical displacement
@@ -66,9 +75,9 @@ enum { POSITION = 0, DEPTH, THROUGH, PER_CRACK };
 ------------------------------------------------------------------------- */
 
 ComputeSPHCracks::ComputeSPHCracks(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), along(0), up(2), bin_width(0.0), threshold(0.5),
-    open_share(SPHSoil::CRACKED_SHARE), min_depth(0.0),
-    lo(0.0), hi(0.0), bottom(0.0), top(0.0), ncolumns(0), nrows(0), max_cracks(0), nmax(0),
+    Compute(lmp, narg, arg), along(0), up(2), across(-1), bin_width(0.0), threshold(0.5),
+    open_share(SPHSoil::CRACKED_SHARE), min_depth(0.0), lo(0.0), hi(0.0), bottom(0.0),
+    top(0.0), side(0.0), ncolumns(0), nrows(0), nlanes(1), max_cracks(0), nmax(0),
     strength_lost(nullptr), counted_step(-1)
 {
   if (!atom->style_match("sph/solid"))
@@ -113,6 +122,7 @@ ComputeSPHCracks::ComputeSPHCracks(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR, "Compute sph/cracks: unknown keyword {}", arg[iarg]);
     }
   }
+  if (domain->dimension == 3) across = 1 - along;
 
   vector_flag = 1;
   size_vector = NVALUES;
@@ -188,15 +198,20 @@ void ComputeSPHCracks::find_extent()
 {
   double **x0 = atom->x0;
   const int *mask = atom->mask;
-  double local[4] = {-BIG, -BIG, -BIG, -BIG}, global[4];    // -lo, hi, -bottom, top
+  // -lo, hi, -bottom, top, -side and the upper side (3D)
+  double local[6] = {-BIG, -BIG, -BIG, -BIG, -BIG, -BIG}, global[6];
   for (int i = 0; i < atom->nlocal; i++)
     if (mask[i] & groupbit) {
       local[0] = MAX(local[0], -x0[i][along]);
       local[1] = MAX(local[1], x0[i][along]);
       local[2] = MAX(local[2], -x0[i][up]);
       local[3] = MAX(local[3], x0[i][up]);
+      if (across >= 0) {
+        local[4] = MAX(local[4], -x0[i][across]);
+        local[5] = MAX(local[5], x0[i][across]);
+      }
     }
-  MPI_Allreduce(local, global, 4, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(local, global, 6, MPI_DOUBLE, MPI_MAX, world);
   if (global[1] == -BIG)
     error->all(FLERR, "Compute sph/cracks: group {} is empty", group->names[igroup]);
   lo = -global[0];
@@ -205,12 +220,21 @@ void ComputeSPHCracks::find_extent()
   top = global[3];
   ncolumns = column_of(hi) + 1;
   nrows = row_of(top) + 1;
-  local_cells.assign(PER_CELL * ncolumns * nrows, 0.0);
+  nlanes = 1;
+  if (across >= 0) {
+    side = -global[4];
+    nlanes = lane_of(global[5]) + 1;
+  }
+  const int nlane_cells = ncolumns * nlanes * nrows;
+  local_cells.assign(PER_CELL * nlane_cells, 0.0);
+  lane_cells.assign(PER_CELL * nlane_cells, 0.0);
   cells.assign(PER_CELL * ncolumns * nrows, 0.0);
-  cluster.assign(ncolumns * nrows, -1);
-  cluster_depth.reserve(ncolumns * nrows);
-  pending.reserve(ncolumns * nrows);
+  cluster.assign(nlane_cells, -1);
+  cluster_depth.reserve(nlane_cells);
+  pending.reserve(nlane_cells);
   positions.reserve(ncolumns);
+  gaps.reserve(nlane_cells / nrows);
+  found.reserve(ncolumns);
   const int rows = ncolumns / 2 + 1;
   if (rows != max_cracks) {
     max_cracks = rows;
@@ -233,6 +257,29 @@ int ComputeSPHCracks::column_of(double coord) const
 int ComputeSPHCracks::row_of(double coord) const
 {
   return MAX(0, static_cast<int>(std::floor((coord - bottom) / bin_width + 0.5)));
+}
+
+int ComputeSPHCracks::lane_of(double coord) const
+{
+  return MAX(0, static_cast<int>(std::floor((coord - side) / bin_width + 0.5)));
+}
+
+/* ----------------------------------------------------------------------
+   mean, standard deviation and largest of a set of gaps; all 0 for none
+------------------------------------------------------------------------- */
+
+static void gap_statistics(const std::vector<double> &gaps, double &mean, double &spread,
+                           double &longest)
+{
+  mean = spread = longest = 0.0;
+  if (gaps.empty()) return;
+  for (double gap : gaps) {
+    mean += gap;
+    longest = MAX(longest, gap);
+  }
+  mean /= gaps.size();
+  for (double gap : gaps) spread += (gap - mean) * (gap - mean);
+  spread = std::sqrt(spread / gaps.size());
 }
 
 /* ----------------------------------------------------------------------
@@ -258,85 +305,79 @@ void ComputeSPHCracks::count()
     const bool is_cracked = lost_share(i) >= open_share;
     if (is_cracked) local_cracked[1] += 1.0;
     const int c = MIN(ncolumns - 1, column_of(x0[i][along]));
+    const int l = across >= 0 ? MIN(nlanes - 1, lane_of(x0[i][across])) : 0;
     const int r = MIN(nrows - 1, row_of(x0[i][up]));
     double unwrapped[3];
     domain->unmap(x[i], image[i], unwrapped);
-    double *cell = &local_cells[PER_CELL * (c * nrows + r)];
+    double *cell = &local_cells[PER_CELL * ((c * nlanes + l) * nrows + r)];
     cell[PARTICLES] += 1.0;
     if (is_cracked) cell[CRACKED_PARTICLES] += 1.0;
     cell[UPLIFT] += unwrapped[up] - x0[i][up];
   }
-  MPI_Allreduce(local_cells.data(), cells.data(), PER_CELL * ncolumns * nrows, MPI_DOUBLE,
-                MPI_SUM, world);
+  MPI_Allreduce(local_cells.data(), lane_cells.data(), static_cast<int>(local_cells.size()),
+                MPI_DOUBLE, MPI_SUM, world);
   MPI_Allreduce(local_cracked, all_cracked, 2, MPI_DOUBLE, MPI_SUM, world);
+  // a column's cells over the whole width: the sums of its lanes' cells
+  std::fill(cells.begin(), cells.end(), 0.0);
+  for (int c = 0; c < ncolumns; c++)
+    for (int l = 0; l < nlanes; l++)
+      for (int r = 0; r < nrows; r++)
+        for (int v = 0; v < PER_CELL; v++)
+          cells[PER_CELL * (c * nrows + r) + v] +=
+              lane_cells[PER_CELL * ((c * nlanes + l) * nrows + r) + v];
 
-  auto cell = [this](int c, int r) { return &cells[PER_CELL * (c * nrows + r)]; };
-  auto uplift = [&cell](int c, int r) {
-    const double *v = cell(c, r);
+  auto uplift = [this](int c, int r) {
+    const double *v = &cells[PER_CELL * (c * nrows + r)];
     return v[PARTICLES] > 0.0 ? v[UPLIFT] / v[PARTICLES] : 0.0;
   };
   // the base lets go where the soil's bottom cell cracks or lifts off it
   int debonded = 0, base_cracked = 0, lifted = 0;
   for (int c = 0; c < ncolumns; c++) {
-    const bool cracked = cracked_cell(c, 0), off = uplift(c, 0) > LIFTED * bin_width;
+    const bool cracked = cracked_cell(cells, c * nrows), off = uplift(c, 0) > LIFTED * bin_width;
     if (cracked || off) debonded++;
     if (cracked) base_cracked++;
     if (off) lifted++;
   }
-  label_clusters();
-  // how deep the crack under the top of column c reaches; 0 where the top is intact
-  auto depth = [this](int c) {
-    const int k = cluster[c * nrows + nrows - 1];
-    return k < 0 ? 0 : cluster_depth[k];
-  };
 
-  // cracks: runs of columns cracked at the top, as deep as asked; those reaching an end
-  // column do not split the layer.  A run too shallow is no crack, so that counts compare
-  // across resolutions (a finer lattice sees shallower cracks).
+  // cracks over the whole width: their positions, depths, and the gaps between them
+  label_clusters(cells, 1);
+  find_cracks(1, 0);
   for (int k = 0; k < max_cracks; k++)
     for (int v = 0; v < PER_CRACK; v++) array[k][v] = 0.0;
-  int cracks = 0, interior = 0, through = 0;
+  int interior = 0, through = 0;
   positions.clear();
-  for (int c = 0; c < ncolumns;) {
-    if (depth(c) == 0) {
-      c++;
-      continue;
+  for (const auto &crack : found) {
+    const int k = static_cast<int>(positions.size());
+    if (k < max_cracks) {
+      array[k][POSITION] = crack.position;
+      array[k][DEPTH] = static_cast<double>(crack.depth) / nrows;
+      array[k][THROUGH] = crack.depth == nrows ? 1.0 : 0.0;
     }
-    int end = c, deepest = 0;
-    for (; end < ncolumns && depth(end) > 0; end++) deepest = MAX(deepest, depth(end));
-    // the cells have the bin's height; a small share of it absorbs round-off
-    if (deepest * bin_width < min_depth - 1e-9 * bin_width) {
-      c = end;
-      continue;
-    }
-    const double position = lo + 0.5 * (c + end - 1) * bin_width;
-    if (cracks < max_cracks) {
-      array[cracks][POSITION] = position;
-      array[cracks][DEPTH] = static_cast<double>(deepest) / nrows;
-      array[cracks][THROUGH] = deepest == nrows ? 1.0 : 0.0;
-    }
-    positions.push_back(position);
-    cracks++;
-    if (deepest == nrows) through++;
-    if (c > 0 && end < ncolumns) interior++;
-    c = end;
+    positions.push_back(crack.position);
+    if (crack.depth == nrows) through++;
+    if (crack.interior) interior++;
   }
+  const int cracks = static_cast<int>(positions.size());
+  gaps.clear();
+  for (int k = 1; k < cracks; k++) gaps.push_back(positions[k] - positions[k - 1]);
+  double mean_gap, spread, longest;
+  gap_statistics(gaps, mean_gap, spread, longest);
 
-  double mean_gap = 0.0, spread = 0.0, longest = 0.0;
-  if (positions.size() > 1) {
-    const int ngaps = positions.size() - 1;
-    for (int k = 0; k < ngaps; k++) {
-      const double gap = positions[k + 1] - positions[k];
-      mean_gap += gap;
-      longest = MAX(longest, gap);
+  // the same along each lane: cracks crossing it, their gaps pooled over the lanes
+  label_clusters(lane_cells, nlanes);
+  int lane_cracks = 0, lane_interior = 0, lane_through = 0;
+  gaps.clear();
+  for (int l = 0; l < nlanes; l++) {
+    find_cracks(nlanes, l);
+    for (std::size_t k = 0; k < found.size(); k++) {
+      if (found[k].depth == nrows) lane_through++;
+      if (found[k].interior) lane_interior++;
+      if (k > 0) gaps.push_back(found[k].position - found[k - 1].position);
     }
-    mean_gap /= ngaps;
-    for (int k = 0; k < ngaps; k++) {
-      const double gap = positions[k + 1] - positions[k];
-      spread += (gap - mean_gap) * (gap - mean_gap);
-    }
-    spread = std::sqrt(spread / ngaps);
+    lane_cracks += static_cast<int>(found.size());
   }
+  double lane_mean_gap, lane_spread, lane_longest;
+  gap_statistics(gaps, lane_mean_gap, lane_spread, lane_longest);
 
   const double length = ncolumns * bin_width;
   vector[CRACKS] = cracks;
@@ -351,28 +392,34 @@ void ComputeSPHCracks::count()
   vector[LONGEST_GAP] = longest;
   vector[BASE_CRACKED_LENGTH] = base_cracked * bin_width;
   vector[LIFTED_LENGTH] = lifted * bin_width;
+  vector[LANE_CRACKS] = static_cast<double>(lane_cracks) / nlanes;
+  vector[LANE_SPACING] = length / (static_cast<double>(lane_interior) / nlanes + 1.0);
+  vector[LANE_THROUGH_CRACKS] = static_cast<double>(lane_through) / nlanes;
+  vector[LANE_MEAN_GAP] = lane_mean_gap;
+  vector[LANE_GAP_SPREAD] = lane_spread;
 }
 
 /* ---------------------------------------------------------------------- */
 
-bool ComputeSPHCracks::cracked_cell(int c, int r) const
+bool ComputeSPHCracks::cracked_cell(const std::vector<double> &grid, int index) const
 {
-  const double *v = &cells[PER_CELL * (c * nrows + r)];
+  const double *v = &grid[PER_CELL * index];
   return v[PARTICLES] > 0.0 && v[CRACKED_PARTICLES] >= threshold * v[PARTICLES];
 }
 
 /* ----------------------------------------------------------------------
-   clusters of cracked cells that touch by a side or a corner, each with the
-   number of rows it reaches down from the top row; every rank labels the
-   same summed cells alike
+   clusters of cracked cells of a grid of columns x lanes x rows that touch
+   by a side, an edge or a corner, each with the number of rows it reaches
+   down from the top row; every rank labels the same summed cells alike
 ------------------------------------------------------------------------- */
 
-void ComputeSPHCracks::label_clusters()
+void ComputeSPHCracks::label_clusters(const std::vector<double> &grid, int lanes)
 {
-  std::fill(cluster.begin(), cluster.end(), -1);
+  const int ncells = ncolumns * lanes * nrows;
+  std::fill(cluster.begin(), cluster.begin() + ncells, -1);
   cluster_depth.clear();
-  for (int seed = 0; seed < ncolumns * nrows; seed++) {
-    if (cluster[seed] >= 0 || !cracked_cell(seed / nrows, seed % nrows)) continue;
+  for (int seed = 0; seed < ncells; seed++) {
+    if (cluster[seed] >= 0 || !cracked_cell(grid, seed)) continue;
     const int label = static_cast<int>(cluster_depth.size());
     int lowest = nrows - 1;
     pending.clear();
@@ -381,19 +428,50 @@ void ComputeSPHCracks::label_clusters()
     while (!pending.empty()) {
       const int here = pending.back();
       pending.pop_back();
-      const int c = here / nrows, r = here % nrows;
+      const int r = here % nrows, l = (here / nrows) % lanes, c = here / (nrows * lanes);
       lowest = MIN(lowest, r);
       for (int dc = -1; dc <= 1; dc++)
-        for (int dr = -1; dr <= 1; dr++) {
-          const int nc = c + dc, nr = r + dr;
-          if (nc < 0 || nc >= ncolumns || nr < 0 || nr >= nrows) continue;
-          const int next = nc * nrows + nr;
-          if (cluster[next] >= 0 || !cracked_cell(nc, nr)) continue;
-          cluster[next] = label;
-          pending.push_back(next);
-        }
+        for (int dl = -1; dl <= 1; dl++)
+          for (int dr = -1; dr <= 1; dr++) {
+            const int nc = c + dc, nl = l + dl, nr = r + dr;
+            if (nc < 0 || nc >= ncolumns || nl < 0 || nl >= lanes || nr < 0 || nr >= nrows)
+              continue;
+            const int next = (nc * lanes + nl) * nrows + nr;
+            if (cluster[next] >= 0 || !cracked_cell(grid, next)) continue;
+            cluster[next] = label;
+            pending.push_back(next);
+          }
     }
     cluster_depth.push_back(nrows - lowest);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the cracks along lane `lane` of the grid last labelled: runs of columns
+   cracked at the top, as deep as asked.  A run too shallow is no crack, so
+   that counts compare across resolutions (a finer lattice sees shallower
+   cracks); a run that reaches an end column does not split the layer.
+------------------------------------------------------------------------- */
+
+void ComputeSPHCracks::find_cracks(int lanes, int lane)
+{
+  // how deep the crack under the top of column c reaches; 0 where the top is intact
+  auto depth = [this, lanes, lane](int c) {
+    const int k = cluster[(c * lanes + lane) * nrows + nrows - 1];
+    return k < 0 ? 0 : cluster_depth[k];
+  };
+  found.clear();
+  for (int c = 0; c < ncolumns;) {
+    if (depth(c) == 0) {
+      c++;
+      continue;
+    }
+    int end = c, deepest = 0;
+    for (; end < ncolumns && depth(end) > 0; end++) deepest = MAX(deepest, depth(end));
+    // the cells have the bin's height; a small share of it absorbs round-off
+    if (deepest * bin_width >= min_depth - 1e-9 * bin_width)
+      found.push_back({lo + 0.5 * (c + end - 1) * bin_width, deepest, c > 0 && end < ncolumns});
+    c = end;
   }
 }
 
@@ -435,8 +513,9 @@ void ComputeSPHCracks::compute_peratom()
 double ComputeSPHCracks::memory_usage()
 {
   return static_cast<double>(nmax + max_cracks * PER_CRACK) * sizeof(double) +
-      static_cast<double>(local_cells.capacity() + cells.capacity() + positions.capacity()) *
-      sizeof(double) +
+      static_cast<double>(local_cells.capacity() + lane_cells.capacity() + cells.capacity() +
+                          positions.capacity() + gaps.capacity()) * sizeof(double) +
+      static_cast<double>(found.capacity()) * sizeof(Crack) +
       static_cast<double>(cluster.capacity() + cluster_depth.capacity() + pending.capacity()) *
       sizeof(int);
 }

@@ -26,23 +26,26 @@ thermo_style custom step c_cracks[*]
 """
 
 ROWS = 8    # particles through the thickness
+LANES = 5   # in 3D, particles across the width
+NVALUES = 16
 
 
 def measure(dim, columns_and_depths, debonded_columns=(), keywords="", cells=(), extra="",
-            damage_value=1.0, fix_cracked=False, outputs="", lifted_columns=()):
+            damage_value=1.0, fix_cracked=False, outputs="", lifted_columns=(), lanes=()):
     """Cracks of given depths (rows from the top) in given columns of a 40-column layer,
     columns whose bottom row is cracked, and single cells (column, row from the top), all
     given the damage damage_value, and whole columns lifted by 0.3 of a spacing; returns
     the compute's vector and array, and with fix_cracked the cracked particles that fix
     sph/damage "damage" of extra counts and the compute's per-atom share of strength lost of
-    the particles given damage; outputs: commands after the compute."""
+    the particles given damage; outputs: commands after the compute; lanes (3D): cracks of
+    given depths in one lane only, (column, lane, rows from the top)."""
     from lammps import lammps
     lmp = lammps(cmdargs=["-screen", "none", "-log", "none", "-nocite"])
     if dim == 2:
         text = LAYER.format(dim=2, zb="p", lattice="sq", oz=0.0, ny=ROWS, zrange="-0.5 0.5",
                             mass=1330e-6, keywords=keywords, extra=extra, outputs=outputs)
     else:
-        text = LAYER.format(dim=3, zb="s", lattice="sc", oz=0.5, ny=5, zrange=f"0 {ROWS}",
+        text = LAYER.format(dim=3, zb="s", lattice="sc", oz=0.5, ny=LANES, zrange=f"0 {ROWS}",
                             mass=1330e-9, keywords=keywords, extra=extra, outputs=outputs)
     lmp.commands_string(text)
     n = lmp.extract_global("nlocal")
@@ -57,10 +60,13 @@ def measure(dim, columns_and_depths, debonded_columns=(), keywords="", cells=(),
         damage[(column == c) & (row_from_top == ROWS - 1)] = damage_value
     for c, r in cells:
         damage[(column == c) & (row_from_top == r)] = damage_value
+    lane = np.rint((x[:, 1] - 0.0005) / 0.001).astype(int)
+    for c, ln, rows in lanes:
+        damage[(column == c) & (lane == ln) & (row_from_top < rows)] = damage_value
     for c in lifted_columns:
         x[column == c, up] += 0.3e-3
     lmp.command("run 0")
-    vector = np.array([lmp.extract_compute("cracks", 0, 1)[k] for k in range(11)])
+    vector = np.array([lmp.extract_compute("cracks", 0, 1)[k] for k in range(NVALUES)])
     array = lmp.numpy.extract_compute("cracks", 0, 2).copy()
     if not fix_cracked:
         lmp.close()
@@ -94,6 +100,39 @@ def test_known_cracks_are_counted_exactly(dim):
     assert np.allclose(array[:3, 1], [1.0, 3 / ROWS, 1.0])
     assert np.array_equal(array[:3, 2], [1.0, 0.0, 1.0])
     assert np.all(array[3:] == 0.0)
+    # cracks straight across the width cross every lane alike: the count along the lanes
+    # (values 12 to 16) is the whole width's
+    assert vector[11] == 3 and vector[13] == 2
+    assert vector[12] == pytest.approx(0.040 / 4, rel=1e-12)
+    assert vector[14] == pytest.approx(gaps.mean(), rel=1e-12)
+    assert vector[15] == pytest.approx(gaps.std(), rel=1e-12)
+
+
+def test_a_crack_that_wanders_across_the_width_crosses_every_lane():
+    """3D: a straight crack through column 5, and one that steps two columns sideways from
+    lane to lane (columns 20, 22 ... 28): no whole-width column of the second is cracked in
+    more than one of its 5 lanes, so the whole width counts one crack; along each lane there
+    are two, 15, 17 ... 23 mm apart."""
+    wandering = [(20 + 2 * ln, ln, ROWS) for ln in range(LANES)]
+    vector, array = measure(3, [(5, ROWS)], lanes=wandering)
+    gaps = np.array([15.0 + 2 * ln for ln in range(LANES)]) * 1e-3
+    assert vector[0] == 1 and vector[4] == 1
+    assert array[0, 0] == pytest.approx(5.5e-3, rel=1e-12)
+    assert vector[11] == 2                                      # cracks along each lane
+    assert vector[12] == pytest.approx(0.040 / 3, rel=1e-12)    # the length over 3 pieces
+    assert vector[13] == 2                                      # both through, in every lane
+    assert vector[14] == pytest.approx(gaps.mean(), rel=1e-12)
+    assert vector[15] == pytest.approx(gaps.std(), rel=1e-12)
+    # a crack 3 rows deep in lane 0 at column 33 touches, by an edge, one through the
+    # thickness in lane 1 at column 34: in lane 0 it is as deep as that path, through
+    vector, _ = measure(3, [(5, ROWS)], lanes=[(33, 0, 3), (34, 1, ROWS)])
+    assert vector[0] == 1
+    assert vector[11] == pytest.approx((2 + 2 + 1 + 1 + 1) / LANES, rel=1e-12)
+    assert vector[13] == pytest.approx((2 + 2 + 1 + 1 + 1) / LANES, rel=1e-12)
+    # alone, the crack 3 rows deep in one lane is a partial crack of that lane
+    vector, _ = measure(3, [(5, ROWS)], lanes=[(33, 0, 3)])
+    assert vector[11] == pytest.approx(6 / LANES, rel=1e-12)
+    assert vector[13] == pytest.approx(5 / LANES, rel=1e-12)
 
 
 def test_fix_ave_time_writes_every_crack_position(tmp_path):
