@@ -265,18 +265,14 @@ int ComputeSPHCracks::lane_of(double coord) const
 }
 
 /* ----------------------------------------------------------------------
-   mean, standard deviation and largest of a set of gaps; all 0 for none
+   mean and standard deviation of a set of gaps; both 0 for none
 ------------------------------------------------------------------------- */
 
-static void gap_statistics(const std::vector<double> &gaps, double &mean, double &spread,
-                           double &longest)
+static void gap_statistics(const std::vector<double> &gaps, double &mean, double &spread)
 {
-  mean = spread = longest = 0.0;
+  mean = spread = 0.0;
   if (gaps.empty()) return;
-  for (double gap : gaps) {
-    mean += gap;
-    longest = MAX(longest, gap);
-  }
+  for (double gap : gaps) mean += gap;
   mean /= gaps.size();
   for (double gap : gaps) spread += (gap - mean) * (gap - mean);
   spread = std::sqrt(spread / gaps.size());
@@ -360,8 +356,9 @@ void ComputeSPHCracks::count()
   const int cracks = static_cast<int>(positions.size());
   gaps.clear();
   for (int k = 1; k < cracks; k++) gaps.push_back(positions[k] - positions[k - 1]);
-  double mean_gap, spread, longest;
-  gap_statistics(gaps, mean_gap, spread, longest);
+  double mean_gap, spread;
+  gap_statistics(gaps, mean_gap, spread);
+  const double longest = gaps.empty() ? 0.0 : *std::max_element(gaps.begin(), gaps.end());
 
   // the same along each lane: cracks crossing it, their gaps pooled over the lanes
   label_clusters(lane_cells, nlanes);
@@ -376,8 +373,8 @@ void ComputeSPHCracks::count()
     }
     lane_cracks += static_cast<int>(found.size());
   }
-  double lane_mean_gap, lane_spread, lane_longest;
-  gap_statistics(gaps, lane_mean_gap, lane_spread, lane_longest);
+  double lane_mean_gap, lane_spread;
+  gap_statistics(gaps, lane_mean_gap, lane_spread);
 
   const double length = ncolumns * bin_width;
   vector[CRACKS] = cracks;

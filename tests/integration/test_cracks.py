@@ -31,14 +31,16 @@ NVALUES = 16
 
 
 def measure(dim, columns_and_depths, debonded_columns=(), keywords="", cells=(), extra="",
-            damage_value=1.0, fix_cracked=False, outputs="", lifted_columns=(), lanes=()):
+            damage_value=1.0, fix_cracked=False, outputs="", lifted_columns=(), lanes=(),
+            lane_cells=()):
     """Cracks of given depths (rows from the top) in given columns of a 40-column layer,
     columns whose bottom row is cracked, and single cells (column, row from the top), all
     given the damage damage_value, and whole columns lifted by 0.3 of a spacing; returns
     the compute's vector and array, and with fix_cracked the cracked particles that fix
     sph/damage "damage" of extra counts and the compute's per-atom share of strength lost of
     the particles given damage; outputs: commands after the compute; lanes (3D): cracks of
-    given depths in one lane only, (column, lane, rows from the top)."""
+    given depths in one lane only, (column, lane, rows from the top); lane_cells (3D): single
+    cells of one lane, (column, lane, row from the top)."""
     from lammps import lammps
     lmp = lammps(cmdargs=["-screen", "none", "-log", "none", "-nocite"])
     if dim == 2:
@@ -63,6 +65,8 @@ def measure(dim, columns_and_depths, debonded_columns=(), keywords="", cells=(),
     lane = np.rint((x[:, 1] - 0.0005) / 0.001).astype(int)
     for c, ln, rows in lanes:
         damage[(column == c) & (lane == ln) & (row_from_top < rows)] = damage_value
+    for c, ln, r in lane_cells:
+        damage[(column == c) & (lane == ln) & (row_from_top == r)] = damage_value
     for c in lifted_columns:
         x[column == c, up] += 0.3e-3
     lmp.command("run 0")
@@ -133,6 +137,27 @@ def test_a_crack_that_wanders_across_the_width_crosses_every_lane():
     vector, _ = measure(3, [(5, ROWS)], lanes=[(33, 0, 3)])
     assert vector[11] == pytest.approx(6 / LANES, rel=1e-12)
     assert vector[13] == pytest.approx(5 / LANES, rel=1e-12)
+    # cells that touch only by a corner join: the crack 3 rows deep in lane 0 at column 33
+    # and, from the 4th row down, lane 1 at column 34 (whose top is intact, so no crack of
+    # lane 1): lane 0's crack runs through
+    below = [(34, 1, r) for r in range(3, ROWS)]
+    vector, _ = measure(3, [(5, ROWS)], lanes=[(33, 0, 3)], lane_cells=below)
+    assert vector[11] == pytest.approx(6 / LANES, rel=1e-12)
+    assert vector[13] == pytest.approx(6 / LANES, rel=1e-12)
+
+
+def test_the_gaps_along_lanes_are_pooled_over_the_lanes():
+    """3D: straight cracks at columns 5 and 25 in every lane (gap 20 mm), and in lane 0 two
+    more, at column 15 and at the end column 39: lane 0 has gaps of 10, 10 and 14 mm and
+    three interior cracks, the others one gap of 20 mm and two.  The gaps are pooled (a mean
+    of the lanes' means would read 18.3 mm), and the end crack splits nothing."""
+    vector, _ = measure(3, [(5, ROWS), (25, ROWS)], lanes=[(15, 0, ROWS), (39, 0, ROWS)])
+    gaps = np.array([10.0, 10.0, 14.0] + [20.0] * (LANES - 1)) * 1e-3
+    assert vector[0] == 2
+    assert vector[11] == pytest.approx((4 + 2 * (LANES - 1)) / LANES, rel=1e-12)
+    assert vector[12] == pytest.approx(0.040 / ((3 + 2 * (LANES - 1)) / LANES + 1), rel=1e-12)
+    assert vector[14] == pytest.approx(gaps.mean(), rel=1e-12)
+    assert vector[15] == pytest.approx(gaps.std(), rel=1e-12)
 
 
 def test_fix_ave_time_writes_every_crack_position(tmp_path):
