@@ -68,7 +68,7 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
     effective_stress(0), keep_residual(false),
     band_width(0.0), strength_field(nullptr), strength_index(-1), energy_field(nullptr),
     energy_index(-1), released(0.0), onset_radius(0.0), crack_speed(0.0), softened_bits(0),
-    list(nullptr), pair(nullptr)
+    cracking_here(0), cracking_step(-1), list(nullptr), pair(nullptr)
 {
   if (!atom->style_match("sph/solid"))
     error->all(FLERR, "Fix sph/damage requires atom_style sph/solid");
@@ -258,6 +258,7 @@ void FixSPHDamage::init()
   check_types_present();
   if (onset_radius > 0.0) init_nonlocal_onset();
   softened_bits = 0;
+  cracking_step = -1;
 }
 
 /* ----------------------------------------------------------------------
@@ -414,6 +415,11 @@ void FixSPHDamage::prepare_update(int integrated)
   // an atom of the group that no fix sph/solid integrates never softens: it must not count
   // as cracking, or the control would wait for it
   softened_bits |= integrated;
+  // the first fix sph/solid of a step starts its count of atoms still cracking
+  if (cracking_step != lmp->update->ntimestep) {
+    cracking_step = lmp->update->ntimestep;
+    cracking_here = 0;
+  }
   average_opening_stress(integrated);
 }
 
@@ -516,13 +522,21 @@ template <int DIM> void FixSPHDamage::soften_atoms(int from, int to, int integra
   const int *type = atom->type;
   const int *mask = atom->mask;
   const double growth = max_increment();
+  int cracking = 0;
   for (int i = from; i < to; i++) {
     if (!(mask[i] & groupbit) || !(mask[i] & integrated)) continue;
     if (!may_start(i)) continue;
-    if (strength_index < 0 && energy_index < 0)
-      damage[i] = soften_bounded<DIM>(bands[type[i]], stress[i], damage[i], growth);
-    else
-      damage[i] = soften_bounded<DIM>(band_of(i), stress[i], damage[i], growth);
+    const SofteningStep step = strength_index < 0 && energy_index < 0
+        ? soften_step<DIM>(bands[type[i]], stress[i], damage[i], growth)
+        : soften_step<DIM>(band_of(i), stress[i], damage[i], growth);
+    damage[i] = step.damage;
+    if (still_cracking(step.target, step.damage, growth)) cracking++;
+  }
+  if (cracking) {
+#if defined(_OPENMP)
+#pragma omp atomic
+#endif
+    cracking_here += cracking;
   }
 }
 
@@ -584,17 +598,17 @@ bool FixSPHDamage::lags(int i, const CrackBand &band) const
   const double d = atom->damage[i];
   const double target = domain->dimension == 2 ? soften<2>(band, atom->smd_stress[i], d)
                                                : soften<3>(band, atom->smd_stress[i], d);
-  return target - d > max_increment();
+  return still_cracking(target, d, max_increment());
 }
 
 /* ---------------------------------------------------------------------- */
 
 bool FixSPHDamage::any_cracking()
 {
-  int cracking = 0, anywhere = 0;
-  const double *damage = atom->damage;
-  for (int i = 0; i < atom->nlocal && !cracking; i++)
-    if ((atom->mask[i] & groupbit) && damage[i] > 0.0 && lags(i, band_of(i))) cracking = 1;
+  // counted by this step's update(), which has each atom's target at hand: the stress stays
+  // as it left it until the step ends
+  const int cracking = cracking_step == lmp->update->ntimestep && cracking_here > 0;
+  int anywhere = 0;
   MPI_Allreduce(&cracking, &anywhere, 1, MPI_INT, MPI_MAX, world);
   return anywhere != 0;
 }

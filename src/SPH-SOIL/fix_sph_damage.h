@@ -52,7 +52,8 @@ class FixSPHDamage : public Fix {
   bool sees_through_own_cut() const { return see_through_own_cut; }
   bool stress_is_effective() const { return effective_stress; }
   // under a crack speed: whether any particle of the group is still cracking, its damage
-  // behind what its stress calls for (collective)
+  // behind what its stress calls for after this step's update() (collective; false before
+  // the step's first update)
   bool bounds_crack_speed() const { return crack_speed > 0.0; }
   bool any_cracking();
   double strength_of(int) const;    // sigma_t of local atom i, valid after init()
@@ -83,6 +84,8 @@ class FixSPHDamage : public Fix {
   double onset_radius;                    // R of the nonlocal onset; 0: local
   double crack_speed;                     // bound on a crack's speed; 0: none
   int softened_bits;                      // mask bits of the atoms update() has softened
+  int cracking_here;                      // atoms of this rank still cracking after update()
+  bigint cracking_step;                   // the step of that count
   class NeighList *list;                  // full, to R + skin (only with a nonlocal onset)
   std::vector<double> opening;            // carried opening stress, local and ghost atoms
   std::vector<double> volumes;            // m / rho in the group, else 0; local and ghost

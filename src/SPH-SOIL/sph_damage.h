@@ -236,22 +236,42 @@ namespace SPHSoil {
     return largest > strength ? 1.0 - strength / largest : 0.0;
   }
 
+  // a particle still cracks while its damage lags the damage its stress calls for (target)
+  // by more than one step's growth
+  inline bool still_cracking(double target, double damage, double max_increment)
+  {
+    return target - damage > max_increment;
+  }
+
+  // one step of softening: the damage the stress calls for, and the damage reached
+  struct SofteningStep {
+    double target;
+    double damage;
+  };
+
   // The damage of one particle after its effective stress was advanced: d never decreases
   // and follows the largest principal effective stress, growing by at most max_increment
   // (HUGE_VAL: the crack band alone).  The Gershgorin bound skips every particle whose
   // stress cannot exceed the strength.
   template <int DIM>
+  inline SofteningStep soften_step(const CrackBand &band, const double effective[6],
+                                   double damage, double max_increment)
+  {
+    if (DIM == 3 && max_eigenvalue_bound(effective) <= band.strength()) return {damage, damage};
+    const double largest = largest_opening_stress<DIM>(effective);
+    if (largest <= band.strength()) return {damage, damage};
+    const double d = band.damage(largest / band.youngs_modulus());
+    const double target = d > damage ? d : damage;
+    if (!still_cracking(target, damage, max_increment)) return {target, target};
+    return {target, rate_bounded(damage, target, max_increment,
+                                 damage_at_strength(largest, band.strength()))};
+  }
+
+  template <int DIM>
   inline double soften_bounded(const CrackBand &band, const double effective[6], double damage,
                                double max_increment)
   {
-    if (DIM == 3 && max_eigenvalue_bound(effective) <= band.strength()) return damage;
-    const double largest = largest_opening_stress<DIM>(effective);
-    if (largest <= band.strength()) return damage;
-    const double d = band.damage(largest / band.youngs_modulus());
-    const double target = d > damage ? d : damage;
-    if (!(target - damage > max_increment)) return target;
-    return rate_bounded(damage, target, max_increment,
-                        damage_at_strength(largest, band.strength()));
+    return soften_step<DIM>(band, effective, damage, max_increment).damage;
   }
 
   template <int DIM> inline double soften(const CrackBand &band, const double effective[6], double damage)
