@@ -76,6 +76,7 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
   energy_overrides.assign(atom->ntypes + 1, 0.0);
 
   int residual_given = 0;
+  const char *softening_keyword = nullptr;    // a keyword only the crack band reads
   int iarg = 3;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "model") == 0) {
@@ -88,6 +89,7 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (strcmp(arg[iarg], "law") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage law", error);
+      softening_keyword = "law";
       if (strcmp(arg[iarg + 1], "linear") == 0) law = SofteningLaw::LINEAR;
       else if (strcmp(arg[iarg + 1], "exponential") == 0) law = SofteningLaw::EXPONENTIAL;
       else
@@ -113,6 +115,7 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
     } else if (strcmp(arg[iarg], "energy") == 0) {
       if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage energy", error);
       parse_per_type("energy", arg[iarg + 1], arg[iarg + 2], energy_overrides);
+      softening_keyword = "energy";
       iarg += 3;
     } else if (strcmp(arg[iarg], "band") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage band", error);
@@ -158,6 +161,9 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
   if (model == Model::BRITTLE && crack_speed > 0.0)
     error->all(FLERR, "Fix sph/damage: 'speed' belongs to model softening (the paper's rule "
                "fails a particle at once)");
+  if (model == Model::BRITTLE && softening_keyword)
+    error->all(FLERR, "Fix sph/damage: '{}' belongs to model softening (the paper's rule has "
+               "no softening law and no fracture energy)", softening_keyword);
   if (model == Model::SOFTENING && residual_given)
     error->all(FLERR, "Fix sph/damage: 'residual' belongs to model brittle; the softening "
                "model keeps the compressive part of a cracked particle's stress");

@@ -267,8 +267,16 @@ FixSPHMoisture::FixSPHMoisture(LAMMPS *lmp, int narg, char **arg) :
   size_vector = NVALUES;
   global_freq = 1;
   extscalar = 0;
-  extvector = 0;
+  // the water, the water evaporated and the free surface are totals over the group
+  extlist = new int[NVALUES]{0, 1, 1, 1, 0, 0, 0};
   comm_forward = 1;    // the water content of ghosts
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixSPHMoisture::~FixSPHMoisture()
+{
+  delete[] extlist;
 }
 
 /* ---------------------------------------------------------------------- */

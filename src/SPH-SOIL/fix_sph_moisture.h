@@ -25,6 +25,7 @@ namespace LAMMPS_NS {
 class FixSPHMoisture : public Fix {
  public:
   FixSPHMoisture(class LAMMPS *, int, char **);
+  ~FixSPHMoisture() override;
 
   int setmask() override;
   void init() override;

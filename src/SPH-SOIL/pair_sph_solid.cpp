@@ -387,7 +387,8 @@ void PairSPHSolid::set_material(int type, const ElasticMaterial &m, double stren
 void PairSPHSolid::read_material_file(const char *file, const char *name, ElasticMaterial &m,
                                       double &strength, double &energy)
 {
-  double values[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
+  // E nu rho0 sigma_t G_f, and whether the line gives G_f
+  double values[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   int found = 0;
   if (comm->me == 0) {
     PotentialFileReader reader(lmp, file, "sph/solid material");
@@ -397,7 +398,10 @@ void PairSPHSolid::read_material_file(const char *file, const char *name, Elasti
         ValueTokenizer words(line);
         if (words.next_string() != name) continue;
         for (int k = 0; k < 4; k++) values[k] = words.next_double();
-        if (words.has_next()) values[4] = words.next_double();
+        if (words.has_next()) {
+          values[4] = words.next_double();
+          values[5] = 1.0;
+        }
         if (words.has_next())
           error->one(FLERR, "Pair coeff sph/solid: material {} in file {} has more than the "
                      "five values E nu rho0 sigma_t G_f", name, file);
@@ -412,7 +416,7 @@ void PairSPHSolid::read_material_file(const char *file, const char *name, Elasti
   MPI_Bcast(&found, 1, MPI_INT, 0, world);
   if (!found)
     error->all(FLERR, "Pair coeff sph/solid: material {} not found in file {}", name, file);
-  MPI_Bcast(values, 5, MPI_DOUBLE, 0, world);
+  MPI_Bcast(values, 6, MPI_DOUBLE, 0, world);
   m.youngs_modulus = values[0];
   m.poisson_ratio = values[1];
   m.reference_density = values[2];
@@ -421,9 +425,9 @@ void PairSPHSolid::read_material_file(const char *file, const char *name, Elasti
   if (!(strength > 0.0))
     error->all(FLERR, "Pair coeff sph/solid: tensile strength {} of material {} must be > 0",
                strength, name);
-  if (energy < 0.0 || std::isnan(energy))
-    error->all(FLERR, "Pair coeff sph/solid: fracture energy {} of material {} must be > 0",
-               energy, name);
+  if (values[5] > 0.0 && !(energy > 0.0))
+    error->all(FLERR, "Pair coeff sph/solid: fracture energy {} of material {} in file {} "
+               "must be > 0", energy, name, file);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1864,7 +1868,7 @@ void PairSPHSolid::read_restart(FILE *fp)
     if (!set) continue;
     double values[5];
     if (comm->me == 0) utils::sfread(FLERR, values, sizeof(double), 5, fp, nullptr, error);
-    MPI_Bcast(values, 5, MPI_DOUBLE, 0, world);
+    MPI_Bcast(values, 6, MPI_DOUBLE, 0, world);
     ElasticMaterial m;
     m.youngs_modulus = values[0];
     m.poisson_ratio = values[1];

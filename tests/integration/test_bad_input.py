@@ -126,6 +126,12 @@ CASES = {
     "damage band that snaps back": (dict(extra="fix dmg all sph/damage strength 1 4000 energy 1 1e-6"),
                                     r"crack band of atom type 1 would snap back: its width l_c = "
                                     r"0\.002 \(band 2 x dp\) must be below 2 l_ch"),
+    "damage energy with the paper's rule": (dict(extra="fix dmg all sph/damage model brittle "
+                                                        "strength 1 4000 energy 1 0.5"),
+                                            r"'energy' belongs to model softening"),
+    "damage law with the paper's rule": (dict(extra="fix dmg all sph/damage model brittle "
+                                                     "strength 1 4000 law linear"),
+                                         r"'law' belongs to model softening"),
     "damage residual with the crack band": (dict(extra="fix dmg all sph/damage strength 1 4000 "
                                                        "energy 1 0.5 residual keep"),
                                             r"'residual' belongs to model brittle"),
@@ -285,4 +291,25 @@ def test_bad_input_is_a_clear_error(lmp_run, case):
 def test_good_input_runs(lmp_run):
     """The base input itself is valid, so each case above fails for its own reason."""
     output = lmp_run.script(BASE.format(**GOOD))
+    assert "ERROR" not in output
+
+
+@pytest.mark.parametrize("energy, expected", [
+    ("0", r"Pair coeff sph/solid: fracture energy 0 of material soil in file .* must be > 0"),
+    ("-0.5", r"fracture energy -0\.5 of material soil"),
+    ("0.5 1", r"material soil in file .* has more than the five values")])
+def test_bad_material_file_is_a_clear_error(lmp_run, tmp_path, energy, expected):
+    """A material file's G_f, where a line gives one, obeys pair_coeff's rule (> 0)."""
+    material = tmp_path / "soil.sphsoil"
+    material.write_text(f"# name E nu rho0 sigma_t G_f\nsoil 4e6 0.2 1330 4000 {energy}\n")
+    settings = dict(GOOD, pair_coeff=f"pair_coeff 1 1 file {material} soil")
+    message = lammps_error(lmp_run.script(BASE.format(**settings), expect_error=True))
+    assert re.search(expected, message), f"unexpected error for G_f {energy!r}: {message!r}"
+
+
+def test_material_file_without_fracture_energy_runs(lmp_run, tmp_path):
+    """G_f is optional in a material file, as in pair_coeff: a line of four values runs."""
+    material = tmp_path / "soil.sphsoil"
+    material.write_text("soil 4e6 0.2 1330 4000\n")
+    output = lmp_run.script(BASE.format(**dict(GOOD, pair_coeff=f"pair_coeff 1 1 file {material} soil")))
     assert "ERROR" not in output

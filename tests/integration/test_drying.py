@@ -525,3 +525,34 @@ def test_ranks_agree(lmp_run, nprocs):
     one = dump_values(lmp_run.workdir / "one.dump")
     many = dump_values(lmp_run.workdir / "many.dump")
     assert np.allclose(one, many, rtol=1e-12, atol=0.0)
+
+
+def test_totals_are_extensive_under_thermo_norm(lmp_run):
+    """Under thermo_modify norm yes LAMMPS divides a fix's extensive values by the atom
+    count: the water in the group (value 2) is a total, so it prints as one particle's
+    water, m w; the mean water content (value 5) is intensive and prints as w."""
+    mass, water, atoms = 1330 * 1e-6, 0.3, 4 * 6
+    output = lmp_run.script(SETUP_2D + f"""boundary p s p
+lattice sq 1e-3 origin 0.5 0.5 0.0
+region box block 0 4 0 6 -0.5 0.5
+create_box 1 box
+create_atoms 1 box
+set group all mass {mass}
+set group all sph/rho 1330
+pair_style sph/solid 1e-3
+pair_coeff * * file mining_waste.sphsoil mining_waste
+fix water all property/atom d_w
+set group all d_w {water}
+fix integrate all sph/solid
+fix dry all sph/moisture field d_w diffusivity * 1e-8 dt 1
+timestep 1e-6
+thermo_style custom step atoms f_dry[2] f_dry[5]
+thermo_modify norm yes format float %.10g
+run 0
+""")
+    lines = output.splitlines()
+    header = next(i for i, line in enumerate(lines) if line.split()[:2] == ["Step", "Atoms"])
+    step, count, total, mean = lines[header + 1].split()
+    assert int(count) == atoms
+    assert float(total) == pytest.approx(mass * water, rel=1e-9)
+    assert float(mean) == pytest.approx(water, rel=1e-9)
