@@ -46,7 +46,9 @@ PERIODS = 2.3
 
 def run(case, args, folder):
     folder.mkdir(parents=True, exist_ok=True)
-    variables = {k: v for k, v in case.items() if k not in ("label", "script")}
+    # in.plate_tlsph is 2D only and reads no dim: LAMMPS would take -var dim silently
+    skipped = ("label", "script", "dim") if "script" in case else ("label", "script")
+    variables = {k: v for k, v in case.items() if k not in skipped}
     variables["periods"] = PERIODS
     script = HERE / case.get("script", "in.plate")
     cmd = [args.lmp, "-in", str(script), "-log", "log.lammps", "-screen", "none", "-nocite"]
