@@ -13,6 +13,7 @@ from sphsoil.lammps_output import last_crack_positions, last_frame, thermo_runs
 E, NU, SIGMA_T = 4.0e6, 0.2, 4.0e3    # the paper's soil (Table 1)
 LAYER = EXAMPLES / "layer" / "in.layer"
 BAR = EXAMPLES / "bar" / "in.bar"
+WEAK_LAYER = 3900.0                   # in.bar's weakened middle layers (fix sph/damage strength 2)
 MOULD_3D = EXAMPLES / "desiccation" / "in.desiccation"
 MOULD_2D = EXAMPLES / "desiccation" / "in.desiccation2d"
 
@@ -57,7 +58,9 @@ def test_bar_breaks_in_one_band_at_the_strength(lmp_run):
     stress = thermo["v_sigma"]
     peak = stress.argmax()
     print(f"peak stress {stress[peak]:.1f} Pa at elongation {thermo['v_elong'][peak]:.3e} m")
-    assert stress[peak] == pytest.approx(SIGMA_T, rel=0.05)
+    # the weak layer (3900 Pa) fails first: within 2 % of its strength, which excludes the
+    # soil's 4000 Pa
+    assert stress[peak] == pytest.approx(WEAK_LAYER, rel=0.02)
     assert abs(stress[-1]) < 0.1 * stress[peak]    # unloaded after the break
     _, _, d = last_frame(lmp_run.workdir / "bar.dump")
     broken = d["c_props[2]"][d["c_props[1]"] > 0]
@@ -355,8 +358,9 @@ def test_bonded_base_against_finite_elements(lmp_run):
               f"solution's; extrapolated to the base, h to 3 h from the ends, {sph:.3f} of the "
               f"first row's against the solution's {fem:.3f}; over the whole length {whole:.3f}")
         assert all(abs(share - 1) < within for share in shares)
-    assert excess[0.5e-3] < 0.05
-    assert excess[0.5e-3] < excess[1e-3] / 1.5
+    # the departure either way, and first order in dx: halved with dx, within a margin
+    assert abs(excess[0.5e-3]) < 0.05
+    assert abs(excess[0.5e-3]) < abs(excess[1e-3]) / 1.8
 
 
 # a strip of the 3D layer, periodic across a width of a few dp, is the plane-strain section
@@ -457,8 +461,8 @@ def test_quasi_static_drying_does_not_follow_the_loading_rate(lmp_run):
 
 
 def test_base_holds_on_an_interface_that_slips(lmp_run):
-    """On an interface of shear strength 500 Pa the layer's stress builds up from its ends and
-    crack faces by tau / h per unit length, and it cracks without its first row letting go:
+    """On an interface of shear strength 500 Pa the layer cracks without its first row letting
+    go (the build-up of its stress by tau / h per unit length is test_interface.py's):
     under 20 % of the base debonded at the end (a bonded base lets go along 86 % of it), and
     the same count under two ramps a factor 4 apart."""
     series = {ramp: quasi_static_mould(lmp_run, ramp, tau=500) for ramp in (0.05, 0.2)}

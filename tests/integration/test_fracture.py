@@ -56,7 +56,7 @@ def test_crack_band_peak_at_the_strength(crack_band_bars):
     for dx, r in crack_band_bars.items():
         peak = r["t"]["v_sigma"].max()
         print(f"dx {dx:g}: peak {peak:.1f} Pa")
-        assert peak == pytest.approx(WEAK, rel=0.05)
+        assert peak == pytest.approx(WEAK, rel=0.01)    # the soil's own 4000 Pa lies 2.6 % above
 
 
 def test_crack_band_energy_is_the_same_at_every_resolution(crack_band_bars):

@@ -58,5 +58,7 @@ def test_quarter_turn_keeps_principal_stresses(correction):
     errors = np.array([np.abs(principal(s) - expected).max() for s in stress[chosen]]) / scale
     # the body has turned: the stress tensor itself is no longer the initial one
     assert np.abs(stress[chosen][0] - PRE_STRESS).max() > 0.5 * scale
-    assert errors.max() < 0.01, f"principal stresses off by {100 * errors.max():.3f} %"
+    # the Hughes-Winget rotation is orthogonal: round-off only (a forward Euler step of the
+    # rotation terms would drift by about (omega dt)^2 per step, 0.25 % over the 1000 steps)
+    assert errors.max() < 1e-9, f"principal stresses off by {errors.max():.3e} of the largest"
     lmp.close()

@@ -112,5 +112,23 @@ TEST(GradientCorrection, CubeCornerIsStillCorrected)
         for (int c = 0; c < 6; c++) M[c] += gw * dd[c];
       }
   double Minv[6];
-  EXPECT_TRUE(invert_moment(M, 3, Minv));
+  ASSERT_TRUE(invert_moment(M, 3, Minv));
+  // corrected, the one-sided sum gives the gradient of a linear field exactly:
+  // sum_b (f_b - f_a) M^-1 (-grad W) (x_b - x_a) with f = g . x
+  const double g[3] = {0.7, -1.3, 2.1};
+  double grad[3] = {0.0, 0.0, 0.0};
+  const double Mfull[3][3] = {{Minv[0], Minv[3], Minv[4]},
+                              {Minv[3], Minv[1], Minv[5]},
+                              {Minv[4], Minv[5], Minv[2]}};
+  for (int i = 0; i <= 3; i++)
+    for (int j = 0; j <= 3; j++)
+      for (int k = 0; k <= 3; k++) {
+        if (!(i || j || k)) continue;
+        const double d[3] = {double(i), double(j), double(k)};
+        const double gw = -w.gradient_over_r(std::sqrt(double(i * i + j * j + k * k)));
+        const double df = g[0] * d[0] + g[1] * d[1] + g[2] * d[2];
+        for (int a = 0; a < 3; a++)
+          for (int c = 0; c < 3; c++) grad[a] += df * Mfull[a][c] * gw * d[c];
+      }
+  for (int a = 0; a < 3; a++) EXPECT_NEAR(grad[a], g[a], 1e-12 * std::fabs(g[a]));
 }

@@ -141,10 +141,17 @@ TEST(CrackBand, SoftenedShareIsTheStrengthLostAndTheOpeningOverTheCritical)
   EXPECT_EQ(exponential.damage(0.2), 1.0);    // d = 1 in double precision at kappa = 0.2
   // the damage that counts as cracked under the paper's rule, d = 0.99, leaves strength in a
   // band (a band as wide as dx here)
-  const CrackBand coarse(SofteningLaw::LINEAR, E, SIGMA_T, 0.02, 1e-3);
-  const CrackBand fine(SofteningLaw::LINEAR, E, SIGMA_T, 0.02, 0.25e-3);
-  EXPECT_NEAR(coarse.softened_share(coarse.history(0.99)), 0.91, 0.01);
-  EXPECT_NEAR(fine.softened_share(fine.history(0.99)), 0.71, 0.01);
+  // linear law: d = 1 - kappa_0 / kappa (kappa_f - kappa) / (kappa_f - kappa_0), so
+  // kappa = kappa_f kappa_0 / (kappa_f - d (kappa_f - kappa_0)) and the share lost is
+  // (kappa - kappa_0) / (kappa_f - kappa_0), with kappa_0 = sigma_t / E, kappa_f = 2 g_f / sigma_t
+  for (double width : {1e-3, 0.25e-3}) {
+    const CrackBand band(SofteningLaw::LINEAR, E, SIGMA_T, 0.02, width);
+    const double kappa0 = SIGMA_T / E, kappaf = 2.0 * 0.02 / width / SIGMA_T;
+    const double kappa = kappaf * kappa0 / (kappaf - 0.99 * (kappaf - kappa0));
+    const double share = (kappa - kappa0) / (kappaf - kappa0);
+    EXPECT_NEAR(band.softened_share(band.history(0.99)), share, 1e-12) << width;
+    EXPECT_LT(share, 0.95) << width;    // strength is left: 0.908 at 1 mm, 0.712 at 0.25 mm
+  }
 }
 
 TEST(CrackBand, SnapBackBeyondTwiceTheCharacteristicLength)

@@ -107,10 +107,23 @@ TEST(CubicSplineKernel, GradientIsAntisymmetricAndCentral)
     rsq += d[k] * d[k];
   }
   const double r = std::sqrt(rsq);
+  // each side's gradient against a central difference of W(|x_a - x_b|) moved along axis k
+  const double step = 1e-6;
+  auto value_at = [&](const double *from, const double *to, int k, double shift) {
+    double s = 0.0;
+    for (int c = 0; c < 3; c++) {
+      const double dc = from[c] + (c == k ? shift : 0.0) - to[c];
+      s += dc * dc;
+    }
+    return w.value(std::sqrt(s));
+  };
   for (int k = 0; k < 3; k++) {
     const double gab = w.gradient_over_r(r) * d[k];
     const double gba = w.gradient_over_r(r) * (-d[k]);
-    EXPECT_DOUBLE_EQ(gab, -gba);
+    const double fd_ab = (value_at(xa, xb, k, step) - value_at(xa, xb, k, -step)) / (2 * step);
+    const double fd_ba = (value_at(xb, xa, k, step) - value_at(xb, xa, k, -step)) / (2 * step);
+    EXPECT_NEAR(gab, fd_ab, 1e-7 * std::fabs(fd_ab) + 1e-12);
+    EXPECT_NEAR(gba, fd_ba, 1e-7 * std::fabs(fd_ba) + 1e-12);
     EXPECT_LT(gab * d[k], 0.0);    // W decreases with distance: gradient points toward b
   }
   EXPECT_LT(w.gradient_over_r(0.0), 0.0);
