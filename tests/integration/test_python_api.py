@@ -30,6 +30,27 @@ timestep        1e-6
 """
 
 
+H_OVER_DX = 1.3    # pair sph/solid's default smoothing length
+
+
+def lattice_sum(h_over_dx):
+    """Plain SPH's gradient of a linear field on a simple cubic lattice is the exact one
+    times sum_b V_b x_b^2 (-W'(r_b) / r_b), over the neighbours of an interior particle
+    (cubic spline, in units of dx; 0.99348 at h = 1.3 dx)."""
+    h = h_over_dx
+    norm = 1.0 / (np.pi * h ** 5)
+    reach = int(np.ceil(2 * h))
+    total = 0.0
+    for offset in np.ndindex(2 * reach + 1, 2 * reach + 1, 2 * reach + 1):
+        d = np.array(offset, float) - reach
+        q = np.linalg.norm(d) / h
+        if q == 0.0 or q >= 2.0:
+            continue
+        over_r = norm * (-3.0 + 2.25 * q) if q < 1.0 else -norm * 0.75 * (2.0 - q) ** 2 / q
+        total += d[0] ** 2 * -over_r
+    return total
+
+
 def make_lammps():
     return lammps.lammps(cmdargs=["-log", "none", "-screen", "none", "-nocite"])
 
@@ -61,11 +82,11 @@ def test_stress_of_a_uniform_stretch(correction):
     else:
         inside = (x0 > 3 * DX) & (x0 < 12 * DX)
         chosen = inside.all(axis=1)
-    # the interior of the plain-SPH lattice sums to 1.0105 of the exact gradient
-    tolerance = 1e-6 if correction == "yes" else 1.2e-2
-    error = np.abs(stress[chosen] - expected_voigt).max() / scale
+    # plain SPH gives the interior the lattice's sum times the exact gradient
+    factor = 1.0 if correction == "yes" else lattice_sum(H_OVER_DX)
+    error = np.abs(stress[chosen] - factor * expected_voigt).max() / scale
     assert chosen.sum() > 100
-    assert error < tolerance, f"stress error {error:.3g} of the analytic value"
+    assert error < 1e-6, f"stress error {error:.3g} of the analytic value"
     lmp.close()
 
 
