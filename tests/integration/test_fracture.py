@@ -132,11 +132,12 @@ def test_brittle_rule_energy_scales_with_the_spacing(lmp_run):
 def test_crack_speed_delays_the_softening_and_never_the_strength(lmp_run):
     """fix sph/damage's speed v bounds the softening, d growing by at most v dt / l_c a step
     past the damage at which a particle carries its strength (the unit test checks the
-    steps), so the stress a particle carries never passes its strength. On the bar at
+    steps), so the stress a particle carries never passes its strength (checked here on the
+    bar's peak, which stays the unbounded bar's within 0.2 %). On the bar at
     dx = 1 mm: at 1 m/s, faster than its crack, it peaks and dissipates as the unbounded bar
     (G_f within 5 %); at 0.1 m/s, slower, particles stay cracking for tens of outputs, the
     bar holds its peak longer (down to 70 % of it at 39.4 against 30.3 um of elongation),
-    and takes at least G_f. Its peak stays the unbounded bar's, where a bound on the damage
+    and takes G_f within 5 % or more. Its peak stays the unbounded bar's, where a bound on the damage
     alone let it pass the strength by 24 % and take twice G_f."""
     free = pull(lmp_run, 1e-3, time=0.04)
     free_70 = post_peak_elongations(free["t"])[0]
