@@ -120,6 +120,7 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
     } else if (strcmp(arg[iarg], "band") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage band", error);
       band_factor = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      softening_keyword = "band";
       if (!(band_factor > 0.0 && band_factor <= MAX_BAND_FACTOR))
         error->all(FLERR, "Fix sph/damage: band {} must lie in (0, {}] particle spacings",
                    arg[iarg + 1], MAX_BAND_FACTOR);
@@ -163,7 +164,7 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
                "fails a particle at once)");
   if (model == Model::BRITTLE && softening_keyword)
     error->all(FLERR, "Fix sph/damage: '{}' belongs to model softening (the paper's rule has "
-               "no softening law and no fracture energy)", softening_keyword);
+               "no softening law, fracture energy or band)", softening_keyword);
   if (model == Model::SOFTENING && residual_given)
     error->all(FLERR, "Fix sph/damage: 'residual' belongs to model brittle; the softening "
                "model keeps the compressive part of a cracked particle's stress");

@@ -1868,7 +1868,7 @@ void PairSPHSolid::read_restart(FILE *fp)
     if (!set) continue;
     double values[5];
     if (comm->me == 0) utils::sfread(FLERR, values, sizeof(double), 5, fp, nullptr, error);
-    MPI_Bcast(values, 6, MPI_DOUBLE, 0, world);
+    MPI_Bcast(values, 5, MPI_DOUBLE, 0, world);
     ElasticMaterial m;
     m.youngs_modulus = values[0];
     m.poisson_ratio = values[1];

@@ -129,6 +129,9 @@ CASES = {
     "damage energy with the paper's rule": (dict(extra="fix dmg all sph/damage model brittle "
                                                         "strength 1 4000 energy 1 0.5"),
                                             r"'energy' belongs to model softening"),
+    "damage band with the paper's rule": (dict(extra="fix dmg all sph/damage model brittle "
+                                                      "strength 1 4000 band 3"),
+                                          r"'band' belongs to model softening"),
     "damage law with the paper's rule": (dict(extra="fix dmg all sph/damage model brittle "
                                                      "strength 1 4000 law linear"),
                                          r"'law' belongs to model softening"),

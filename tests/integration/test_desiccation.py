@@ -72,10 +72,10 @@ def test_bar_breaks_in_one_band_at_the_strength(lmp_run):
 # the paper's trend with the paper's procedure: brittle damage, the plain ramp, a bonded base,
 # no damping, gravity or hourglass control
 MOULD_TEST = {"ramp": 0.02, "settle": 0.005, "strain": 0.02, "images": "no", "procedure": "paper"}
-MOULD_DX = 1e-3    # the mould inputs' default spacing
-# the tips curl: they rise above the middle by more than a tenth of a spacing, beyond the
-# lattice's jitter (the layer's own elastic settlement is taken off: uplift is tip less middle)
-CURL = 0.1 * MOULD_DX
+# the tips curl: they rise above the middle by more than a tenth of the input's default
+# spacing (in.desiccation2d 0.5 mm, in.desiccation 1 mm); uplift is tip less middle, so the
+# layer's own elastic settlement is taken off
+CURL = {2: 0.1 * 0.5e-3, 3: 0.1 * 1e-3}
 
 
 # a drying short enough to run in seconds, for the tests of the inputs' bookkeeping
@@ -254,7 +254,7 @@ def test_mould_trend_2d(lmp_run):
     assert counts[0] > counts[1] > counts[2] >= 1
     assert spacings[0] < spacings[1] < spacings[2]
     for h, r in results.items():
-        assert r["uplift"] > CURL, f"tips did not lift at h = {h}"
+        assert r["uplift"] > CURL[2], f"tips did not lift at h = {h}"
         assert r["lowest"] > 0.0, "a soil particle passed through the base"
 
 
@@ -274,7 +274,7 @@ def test_mould_3d_coarse(lmp_run):
     print(f"3D h = 4 mm: cracks {last[2]:.0f}, spacing {last[3]:.4f} m, damaged {last[4]:.3f}, "
           f"uplift {last[5]:.3e} m, lowest particle z {d['z'].min():.3e} m")
     assert last[2] >= 3
-    assert last[5] > CURL
+    assert last[5] > CURL[3]
     assert d["z"].min() > 0.0
 
 

@@ -150,6 +150,7 @@ TEST(CrackBand, SoftenedShareIsTheStrengthLostAndTheOpeningOverTheCritical)
     const double kappa = kappaf * kappa0 / (kappaf - 0.99 * (kappaf - kappa0));
     const double share = (kappa - kappa0) / (kappaf - kappa0);
     EXPECT_NEAR(band.softened_share(band.history(0.99)), share, 1e-12) << width;
+    EXPECT_NEAR(band.damage(kappa), 0.99, 1e-12) << width;    // the law itself at that kappa
     EXPECT_LT(share, 0.95) << width;    // strength is left: 0.908 at 1 mm, 0.712 at 0.25 mm
   }
 }
