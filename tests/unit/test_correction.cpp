@@ -99,9 +99,13 @@ TEST(GradientCorrection, DegenerateNeighbourhoodKeepsPlainGradient)
 
 TEST(GradientCorrection, CubeCornerIsStillCorrected)
 {
-  // neighbours in one octant only: the worst corner of a block, still well conditioned
+  // neighbours in one octant only: the worst corner of a block, still well conditioned.
+  // Corrected, the one-sided sum gives the gradient of a linear field f = g . x exactly:
+  // M^-1 sum_b (f_b - f_a) (-grad W) (x_b - x_a)
   const CubicSplineKernel w(1.3, 3);
+  const double g[3] = {0.7, -1.3, 2.1};
   double M[6] = {0, 0, 0, 0, 0, 0};
+  double plain[3] = {0.0, 0.0, 0.0};
   for (int i = 0; i <= 3; i++)
     for (int j = 0; j <= 3; j++)
       for (int k = 0; k <= 3; k++) {
@@ -110,25 +114,16 @@ TEST(GradientCorrection, CubeCornerIsStillCorrected)
         const double gw = -w.gradient_over_r(std::sqrt(double(i * i + j * j + k * k)));
         const double dd[6] = {d[0] * d[0], d[1] * d[1], d[2] * d[2], d[0] * d[1], d[0] * d[2], d[1] * d[2]};
         for (int c = 0; c < 6; c++) M[c] += gw * dd[c];
+        const double df = g[0] * d[0] + g[1] * d[1] + g[2] * d[2];
+        for (int a = 0; a < 3; a++) plain[a] += df * gw * d[a];
       }
   double Minv[6];
   ASSERT_TRUE(invert_moment(M, 3, Minv));
-  // corrected, the one-sided sum gives the gradient of a linear field exactly:
-  // sum_b (f_b - f_a) M^-1 (-grad W) (x_b - x_a) with f = g . x
-  const double g[3] = {0.7, -1.3, 2.1};
-  double grad[3] = {0.0, 0.0, 0.0};
   const double Mfull[3][3] = {{Minv[0], Minv[3], Minv[4]},
                               {Minv[3], Minv[1], Minv[5]},
                               {Minv[4], Minv[5], Minv[2]}};
-  for (int i = 0; i <= 3; i++)
-    for (int j = 0; j <= 3; j++)
-      for (int k = 0; k <= 3; k++) {
-        if (!(i || j || k)) continue;
-        const double d[3] = {double(i), double(j), double(k)};
-        const double gw = -w.gradient_over_r(std::sqrt(double(i * i + j * j + k * k)));
-        const double df = g[0] * d[0] + g[1] * d[1] + g[2] * d[2];
-        for (int a = 0; a < 3; a++)
-          for (int c = 0; c < 3; c++) grad[a] += df * Mfull[a][c] * gw * d[c];
-      }
-  for (int a = 0; a < 3; a++) EXPECT_NEAR(grad[a], g[a], 1e-12 * std::fabs(g[a]));
+  for (int a = 0; a < 3; a++) {
+    const double grad = Mfull[a][0] * plain[0] + Mfull[a][1] * plain[1] + Mfull[a][2] * plain[2];
+    EXPECT_NEAR(grad, g[a], 1e-12 * std::fabs(g[a]));
+  }
 }
