@@ -267,16 +267,9 @@ namespace SPHSoil {
                                  damage_at_strength(largest, band.strength()))};
   }
 
-  template <int DIM>
-  inline double soften_bounded(const CrackBand &band, const double effective[6], double damage,
-                               double max_increment)
-  {
-    return soften_step<DIM>(band, effective, damage, max_increment).damage;
-  }
-
   template <int DIM> inline double soften(const CrackBand &band, const double effective[6], double damage)
   {
-    return soften_bounded<DIM>(band, effective, damage, HUGE_VAL);
+    return soften_step<DIM>(band, effective, damage, HUGE_VAL).damage;
   }
 
   // ---------------------------------------------------------------------------------------

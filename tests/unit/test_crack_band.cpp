@@ -271,12 +271,12 @@ TEST(CrackSpeed, SofteningGrowsAtMostTheBoundAStepAndNeverCarriesMoreThanTheStre
   ASSERT_NEAR(target, 5.0 / 9.0, 1e-12);
   // the first step takes the damage at which it carries its strength, 1/2; then it softens
   // by the bound a step to the crack band's value
-  double d = soften_bounded<3>(band, s, 0.0, increment);
+  double d = soften_step<3>(band, s, 0.0, increment).damage;
   EXPECT_NEAR(d, 0.5, 1e-12);
   EXPECT_NEAR((1.0 - d) * 2.0 * SIGMA_T, SIGMA_T, 1e-9);
   int steps = 1;
   while (d < target && steps < 100) {
-    const double next = soften_bounded<3>(band, s, d, increment);
+    const double next = soften_step<3>(band, s, d, increment).damage;
     EXPECT_LE(next - d, increment * (1.0 + 1e-12));
     d = next;
     steps++;
@@ -286,12 +286,12 @@ TEST(CrackSpeed, SofteningGrowsAtMostTheBoundAStepAndNeverCarriesMoreThanTheStre
   // a particle that unloads keeps its damage
   const double below[3] = {0.5 * SIGMA_T, 0.0, 0.0};
   rotated_diagonal(below, Q, s);
-  EXPECT_EQ(soften_bounded<3>(band, s, 0.3, increment), 0.3);
+  EXPECT_EQ(soften_step<3>(band, s, 0.3, increment).damage, 0.3);
   // 2D: the in-plane principal stress, not sigma_zz
   const double planar[6] = {2.0 * SIGMA_T, 0.0, 9e4, 0.0, 0.0, 0.0};
-  EXPECT_NEAR(soften_bounded<2>(band, planar, 0.0, increment), 0.5, 1e-12);
+  EXPECT_NEAR(soften_step<2>(band, planar, 0.0, increment).damage, 0.5, 1e-12);
   // no bound: the crack band alone
-  EXPECT_EQ(soften_bounded<2>(band, planar, 0.0, HUGE_VAL), soften<2>(band, planar, 0.0));
+  EXPECT_EQ(soften_step<2>(band, planar, 0.0, HUGE_VAL).damage, soften<2>(band, planar, 0.0));
   // over both laws and a sweep of stresses: between the damage at the strength and the crack
   // band's, never less than before, and the carried stress at most the strength
   for (auto law : {SofteningLaw::LINEAR, SofteningLaw::EXPONENTIAL}) {
@@ -300,7 +300,7 @@ TEST(CrackSpeed, SofteningGrowsAtMostTheBoundAStepAndNeverCarriesMoreThanTheStre
       const double uniaxial[6] = {ratio * SIGMA_T, 0.0, 0.0, 0.0, 0.0, 0.0};
       for (double before : {0.0, 0.2, 0.7}) {
         const double full = soften<3>(swept, uniaxial, before);
-        const double next = soften_bounded<3>(swept, uniaxial, before, increment);
+        const double next = soften_step<3>(swept, uniaxial, before, increment).damage;
         EXPECT_GE(next, before);
         EXPECT_LE(next, full);
         // the principal stress of the eigensolver: the given one to round-off
