@@ -1,5 +1,6 @@
 """Shared fixtures of the integration tests: where lmp is, and how to run it."""
 
+import math
 import os
 import pathlib
 import re
@@ -51,3 +52,18 @@ def lammps_error(output):
     """The text of the ERROR line LAMMPS printed, or '' if there is none."""
     match = re.search(r"ERROR(?: on proc \d+)?: (.*)", output)
     return match.group(1) if match else ""
+
+
+def cubic_spline_gradient_over_r(r, h, dim):
+    """dW/dr / r of the cubic spline (Monaghan and Lattanzio), support 2h, in 2 or 3
+    dimensions: the tests' own reference, written apart from the package's kernel."""
+    sigma = 10.0 / (7.0 * math.pi * h * h) if dim == 2 else 1.0 / (math.pi * h ** 3)
+    q = r / h
+    if q < 1.0:
+        dwdr = sigma / h * (-3.0 * q + 2.25 * q * q)
+    elif q < 2.0:
+        dwdr = -0.75 * sigma / h * (2.0 - q) ** 2
+    else:
+        dwdr = 0.0
+    return dwdr / r
+

@@ -6,6 +6,7 @@ import math
 import numpy as np
 import pytest
 
+from conftest import cubic_spline_gradient_over_r
 from sphsoil.plate import zero_crossings
 from test_pwave import C_P, DX as PWAVE_DX, INPUT as PWAVE, WAVELENGTH_CELLS
 
@@ -47,19 +48,6 @@ run             $(round(@TIME@/dt))
 """
 
 
-def cubic_spline_gradient_over_r(r, h):
-    """dW/dr / r of the 2D cubic spline (Monaghan and Lattanzio), support 2h."""
-    sigma = 10.0 / (7.0 * math.pi * h * h)
-    q = r / h
-    if q < 1.0:
-        dwdr = sigma / h * (-3.0 * q + 2.25 * q * q)
-    elif q < 2.0:
-        dwdr = -0.75 * sigma / h * (2.0 - q) ** 2
-    else:
-        dwdr = 0.0
-    return dwdr / r
-
-
 def mode_frequency(alpha):
     """omega of the alternating mode under the control, summed over the lattice here: a pair
     of opposite parity is compressed by 2 A i dp / (r^2 + 0.01 h^2) along x, its tension
@@ -72,7 +60,7 @@ def mode_frequency(alpha):
             r = DX * math.hypot(i, j)
             if r == 0.0 or r >= 2.0 * h or (i + j) % 2 == 0:
                 continue
-            gw = cubic_spline_gradient_over_r(r, h)
+            gw = cubic_spline_gradient_over_r(r, h, 2)
             k -= mass**2 * alpha * E / RHO**2 * 2.0 * (i * DX) ** 2 * gw / (r * r + 0.01 * h * h)
     return math.sqrt(k / mass)
 

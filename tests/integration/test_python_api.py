@@ -3,6 +3,8 @@
 import numpy as np
 import pytest
 
+from conftest import cubic_spline_gradient_over_r
+
 lammps = pytest.importorskip("lammps")
 
 E, NU, RHO = 4.0e6, 0.2, 1330.0
@@ -37,17 +39,13 @@ def lattice_sum(h_over_dx):
     """Plain SPH's gradient of a linear field on a simple cubic lattice is the exact one
     times sum_b V_b x_b^2 (-W'(r_b) / r_b), over the neighbours of an interior particle
     (cubic spline, in units of dx; 0.99348 at h = 1.3 dx)."""
-    h = h_over_dx
-    norm = 1.0 / (np.pi * h ** 5)
-    reach = int(np.ceil(2 * h))
+    reach = int(np.ceil(2 * h_over_dx))
     total = 0.0
     for offset in np.ndindex(2 * reach + 1, 2 * reach + 1, 2 * reach + 1):
         d = np.array(offset, float) - reach
-        q = np.linalg.norm(d) / h
-        if q == 0.0 or q >= 2.0:
-            continue
-        over_r = norm * (-3.0 + 2.25 * q) if q < 1.0 else -norm * 0.75 * (2.0 - q) ** 2 / q
-        total += d[0] ** 2 * -over_r
+        r = np.linalg.norm(d)
+        if r > 0.0:
+            total -= d[0] ** 2 * cubic_spline_gradient_over_r(r, h_over_dx, 3)
     return total
 
 
