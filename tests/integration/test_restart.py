@@ -21,21 +21,22 @@ STATE = ("dump final soil custom 1 final.dump id x y vx vy c_props[*] c_more[*]\
 MORE = "compute more soil property/atom rho sxy syz sxz\n"
 
 
-def continued_in_one_process(lmp_run, tau, law, ratio, steady, hourglass):
-    """The reference: two run commands in one process, the second with the same setup a
-    restart gets (re-neighbouring, re-sorting, forces recomputed)."""
+def continued_in_one_process(lmp_run, tau, law, ratio, steady, hourglass, nprocs):
+    """The reference: two run commands in one process (on nprocs ranks), the second with the
+    same setup a restart gets (re-neighbouring, re-sorting, forces recomputed)."""
     text = MOULD_2D + f"run             {HALF}\n" + MORE + STATE + f"run             {HALF}\n"
     settings = {**SETTINGS, "tau": tau, "law": law, "control": ratio, "steady": steady,
                 "hourglass": hourglass}
-    lmp_run.script(text, name="in.reference", variables=settings, log="log.reference")
+    lmp_run.script(text, name="in.reference", variables=settings, log="log.reference",
+                   nprocs=nprocs)
     return last_state(lmp_run.workdir / "final.dump"), shrinkage(lmp_run.workdir / "log.reference")
 
 
-def restarted(lmp_run, tau, law, ratio, steady, hourglass):
+def restarted(lmp_run, tau, law, ratio, steady, hourglass, nprocs):
     first = MOULD_2D + f"run             {HALF}\nwrite_restart   half.restart\n"
     settings = {**SETTINGS, "tau": tau, "law": law, "control": ratio, "steady": steady,
                 "hourglass": hourglass}
-    lmp_run.script(first, name="in.first", variables=settings, log="log.first")
+    lmp_run.script(first, name="in.first", variables=settings, log="log.first", nprocs=nprocs)
     # the second half: geometry, atoms, pair style and the fixes' state come from the file;
     # the fixes are given again under their IDs, which hands them their saved state
     dx = 0.5e-3
@@ -54,7 +55,7 @@ def restarted(lmp_run, tau, law, ratio, steady, hourglass):
              "compute props soil property/atom damage sxx syy szz x0 y0", MORE.strip(),
              "thermo_style custom step time f_dry", "thermo 100",
              STATE.strip(), f"run {HALF}"]
-    lmp_run.script("\n".join(lines) + "\n", name="in.second", log="log.second")
+    lmp_run.script("\n".join(lines) + "\n", name="in.second", log="log.second", nprocs=nprocs)
     return last_state(lmp_run.workdir / "final.dump"), shrinkage(lmp_run.workdir / "log.second")
 
 
@@ -73,12 +74,15 @@ def shrinkage(log):
 # law and ratio: the control's; under scale at 0.001 the half-way check withholds 0.6 of the
 # rate, a share the file holds; steady: the memory of the mean velocities the control's
 # measure subtracts, per-atom state the file holds (0: none); hourglass: the pair's control,
-# whose stiffness the file holds (the last case has every piece of the 3D example's drying)
-@pytest.mark.parametrize("tau, law, ratio, steady, hourglass",
-                         [(0, "hold", 0.01, 0, 0), (500, "scale", 0.001, 0, 0),
-                          (500, "scale", 0.001, 0.001, 0.3)])
-def test_restart_continues_bitwise(lmp_run, tau, law, ratio, steady, hourglass):
-    settings = (tau, law, ratio, steady, hourglass)
+# whose stiffness the file holds (the last cases have every piece of the 3D example's
+# drying); nprocs: on 2 ranks each rank but the first takes the pair's, the wall's and the
+# fixes' global state from rank 0's broadcasts, which one rank never exercises
+@pytest.mark.parametrize("tau, law, ratio, steady, hourglass, nprocs",
+                         [(0, "hold", 0.01, 0, 0, 1), (500, "scale", 0.001, 0, 0, 1),
+                          (500, "scale", 0.001, 0.001, 0.3, 1),
+                          (500, "scale", 0.001, 0.001, 0.3, 2)])
+def test_restart_continues_bitwise(lmp_run, tau, law, ratio, steady, hourglass, nprocs):
+    settings = (tau, law, ratio, steady, hourglass, nprocs)
     reference, reference_shrinkage = continued_in_one_process(lmp_run, *settings)
     continued, continued_shrinkage = restarted(lmp_run, *settings)
     assert reference["c_props[1]"].sum() > 0, "the run should have damaged particles"
