@@ -21,10 +21,9 @@ namespace {
 // are the stress a particle carries, sxx_eff ... the stored field (under the crack band
 // model of fix sph/damage the effective stress, of which a particle carries the part its
 // damage leaves; otherwise the same)
-const char *const property_names[] = {"rho",     "drho",    "damage",  "sxx",     "syy",
-                                      "szz",     "sxy",     "sxz",     "syz",     "x0",
-                                      "y0",      "z0",      "sxx_eff", "syy_eff", "szz_eff",
-                                      "sxy_eff", "sxz_eff", "syz_eff"};
+const char *const property_names[] = {
+    "rho", "drho", "damage", "sxx",     "syy",     "szz",     "sxy",     "sxz",     "syz",
+    "x0",  "y0",   "z0",     "sxx_eff", "syy_eff", "szz_eff", "sxy_eff", "sxz_eff", "syz_eff"};
 constexpr int nproperties = sizeof(property_names) / sizeof(property_names[0]);
 enum {
   RHO = 0,
@@ -181,14 +180,19 @@ void AtomVecSPHSolid::pack_property_atom(int index, double *buf, int nvalues, in
       buf[n] = 0.0;
       continue;
     }
-    if (index == RHO) buf[n] = rho[i];
-    else if (index == DRHO) buf[n] = drho[i];
-    else if (index == DAMAGE) buf[n] = damage[i];
+    if (index == RHO)
+      buf[n] = rho[i];
+    else if (index == DRHO)
+      buf[n] = drho[i];
+    else if (index == DAMAGE)
+      buf[n] = damage[i];
     else if (index <= STRESS_LAST) {
       double carried[6];
       const double d = split ? damage[i] : 0.0;
-      if (planar) SPHSoil::degrade_tension<2>(stress[i], d, carried);
-      else SPHSoil::degrade_tension<3>(stress[i], d, carried);
+      if (planar)
+        SPHSoil::degrade_tension<2>(stress[i], d, carried);
+      else
+        SPHSoil::degrade_tension<3>(stress[i], d, carried);
       buf[n] = carried[index - STRESS_FIRST];
     } else if (index <= X0_LAST) {
       buf[n] = x0[i][index - X0_FIRST];

@@ -76,9 +76,9 @@ enum { POSITION = 0, DEPTH, THROUGH, PER_CRACK };
 
 ComputeSPHCracks::ComputeSPHCracks(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), along(0), up(2), across(-1), bin_width(0.0), threshold(0.5),
-    open_share(SPHSoil::CRACKED_SHARE), min_depth(0.0), lo(0.0), hi(0.0), bottom(0.0),
-    top(0.0), side(0.0), ncolumns(0), nrows(0), nlanes(1), max_cracks(0), nmax(0),
-    strength_lost(nullptr), counted_step(-1)
+    open_share(SPHSoil::CRACKED_SHARE), min_depth(0.0), lo(0.0), hi(0.0), bottom(0.0), top(0.0),
+    side(0.0), ncolumns(0), nrows(0), nlanes(1), max_cracks(0), nmax(0), strength_lost(nullptr),
+    counted_step(-1)
 {
   if (!atom->style_match("sph/solid"))
     error->all(FLERR, "Compute sph/cracks requires atom_style sph/solid");
@@ -88,8 +88,10 @@ ComputeSPHCracks::ComputeSPHCracks(LAMMPS *lmp, int narg, char **arg) :
   while (iarg < narg) {
     if (strcmp(arg[iarg], "axis") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "compute sph/cracks axis", error);
-      if (strcmp(arg[iarg + 1], "x") == 0) along = 0;
-      else if (strcmp(arg[iarg + 1], "y") == 0 && domain->dimension == 3) along = 1;
+      if (strcmp(arg[iarg + 1], "x") == 0)
+        along = 0;
+      else if (strcmp(arg[iarg + 1], "y") == 0 && domain->dimension == 3)
+        along = 1;
       else
         error->all(FLERR, "Compute sph/cracks: axis {} must be x{}", arg[iarg + 1],
                    domain->dimension == 3 ? " or y" : " in 2d");
@@ -158,7 +160,8 @@ void ComputeSPHCracks::init()
   if (bin_width == 0.0) {
     auto pair = dynamic_cast<PairSPHSolid *>(force->pair_match("^sph/solid", 0));
     if (!pair)
-      error->all(FLERR, "Compute sph/cracks needs a bin width or pair_style sph/solid, whose "
+      error->all(FLERR,
+                 "Compute sph/cracks needs a bin width or pair_style sph/solid, whose "
                  "particle spacing is the default");
     bin_width = pair->particle_spacing();
   }
@@ -511,7 +514,8 @@ double ComputeSPHCracks::memory_usage()
 {
   return static_cast<double>(nmax + max_cracks * PER_CRACK) * sizeof(double) +
       static_cast<double>(local_cells.capacity() + lane_cells.capacity() + cells.capacity() +
-                          positions.capacity() + gaps.capacity()) * sizeof(double) +
+                          positions.capacity() + gaps.capacity()) *
+      sizeof(double) +
       static_cast<double>(found.capacity()) * sizeof(Crack) +
       static_cast<double>(cluster.capacity() + cluster_depth.capacity() + pending.capacity()) *
       sizeof(int);

@@ -47,20 +47,20 @@ class ComputeSPHCracks : public Compute {
   // per cell, PER_CELL sums: lane_cells of columns x lanes x rows, cells of columns x rows
   // (each column's cells summed over its lanes, all of the width)
   std::vector<double> local_cells, lane_cells, cells;
-  std::vector<int> cluster;               // per cell: its cluster of cracked cells, or -1
-  std::vector<int> cluster_depth;         // per cluster: rows it reaches down from the top
-  std::vector<int> pending;               // cells still to visit while labelling
-  std::vector<double> positions;          // of the cracks counted
-  std::vector<double> gaps;               // between neighbouring cracks
+  std::vector<int> cluster;          // per cell: its cluster of cracked cells, or -1
+  std::vector<int> cluster_depth;    // per cluster: rows it reaches down from the top
+  std::vector<int> pending;          // cells still to visit while labelling
+  std::vector<double> positions;     // of the cracks counted
+  std::vector<double> gaps;          // between neighbouring cracks
   struct Crack {
     double position;    // the middle of its run of columns cracked at the top
     int depth;          // rows its cluster reaches down from the top
     bool interior;      // touches neither end column
   };
-  std::vector<Crack> found;               // along one lane, as deep as asked
+  std::vector<Crack> found;    // along one lane, as deep as asked
   std::vector<class FixSPHDamage *> damage_fixes;
-  int nmax;                               // atoms strength_lost has room for
-  double *strength_lost;                  // per atom: the share of its strength it has lost
+  int nmax;                 // atoms strength_lost has room for
+  double *strength_lost;    // per atom: the share of its strength it has lost
   bigint counted_step;
 
   void find_extent();

@@ -65,10 +65,10 @@ enum { DAMAGED = 0, DAMAGED_FRACTION, CRACKED, DISSIPATED, CRACKING, NVALUES };
 FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), model(Model::SOFTENING), law(SofteningLaw::LINEAR),
     band_factor(DEFAULT_BAND_FACTOR), cut_pairs(-1), see_through_own_cut(false),
-    effective_stress(0), keep_residual(false),
-    band_width(0.0), strength_field(nullptr), strength_index(-1), energy_field(nullptr),
-    energy_index(-1), released(0.0), onset_radius(0.0), crack_speed(0.0), softened_bits(0),
-    cracking_here(0), cracking_step(-1), list(nullptr), pair(nullptr)
+    effective_stress(0), keep_residual(false), band_width(0.0), strength_field(nullptr),
+    strength_index(-1), energy_field(nullptr), energy_index(-1), released(0.0), onset_radius(0.0),
+    crack_speed(0.0), softened_bits(0), cracking_here(0), cracking_step(-1), list(nullptr),
+    pair(nullptr)
 {
   if (!atom->style_match("sph/solid"))
     error->all(FLERR, "Fix sph/damage requires atom_style sph/solid");
@@ -81,8 +81,10 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
   while (iarg < narg) {
     if (strcmp(arg[iarg], "model") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage model", error);
-      if (strcmp(arg[iarg + 1], "softening") == 0) model = Model::SOFTENING;
-      else if (strcmp(arg[iarg + 1], "brittle") == 0) model = Model::BRITTLE;
+      if (strcmp(arg[iarg + 1], "softening") == 0)
+        model = Model::SOFTENING;
+      else if (strcmp(arg[iarg + 1], "brittle") == 0)
+        model = Model::BRITTLE;
       else
         error->all(FLERR, "Fix sph/damage: model {} must be 'softening' or 'brittle'",
                    arg[iarg + 1]);
@@ -90,8 +92,10 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
     } else if (strcmp(arg[iarg], "law") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage law", error);
       softening_keyword = "law";
-      if (strcmp(arg[iarg + 1], "linear") == 0) law = SofteningLaw::LINEAR;
-      else if (strcmp(arg[iarg + 1], "exponential") == 0) law = SofteningLaw::EXPONENTIAL;
+      if (strcmp(arg[iarg + 1], "linear") == 0)
+        law = SofteningLaw::LINEAR;
+      else if (strcmp(arg[iarg + 1], "exponential") == 0)
+        law = SofteningLaw::EXPONENTIAL;
       else
         error->all(FLERR, "Fix sph/damage: law {} must be 'linear' or 'exponential'",
                    arg[iarg + 1]);
@@ -100,14 +104,15 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
       if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage strength", error);
       parse_per_type("strength", arg[iarg + 1], arg[iarg + 2], strength_overrides);
       iarg += 3;
-    } else if (strcmp(arg[iarg], "strength_field") == 0 ||
-               strcmp(arg[iarg], "energy_field") == 0) {
+    } else if (strcmp(arg[iarg], "strength_field") == 0 || strcmp(arg[iarg], "energy_field") == 0) {
       const bool strength = strcmp(arg[iarg], "strength_field") == 0;
       if (iarg + 2 > narg)
         utils::missing_cmd_args(FLERR, std::string("fix sph/damage ") + arg[iarg], error);
       if (!utils::strmatch(arg[iarg + 1], "^d_"))
-        error->all(FLERR, "Fix sph/damage: {} {} must name a per-atom vector d_name of fix "
-                   "property/atom", arg[iarg], arg[iarg + 1]);
+        error->all(FLERR,
+                   "Fix sph/damage: {} {} must name a per-atom vector d_name of fix "
+                   "property/atom",
+                   arg[iarg], arg[iarg + 1]);
       char *&name = strength ? strength_field : energy_field;
       delete[] name;
       name = utils::strdup(arg[iarg + 1] + 2);
@@ -148,11 +153,12 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (strcmp(arg[iarg], "residual") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage residual", error);
-      if (strcmp(arg[iarg + 1], "keep") == 0) keep_residual = true;
-      else if (strcmp(arg[iarg + 1], "release") == 0) keep_residual = false;
+      if (strcmp(arg[iarg + 1], "keep") == 0)
+        keep_residual = true;
+      else if (strcmp(arg[iarg + 1], "release") == 0)
+        keep_residual = false;
       else
-        error->all(FLERR, "Fix sph/damage: residual {} must be 'keep' or 'release'",
-                   arg[iarg + 1]);
+        error->all(FLERR, "Fix sph/damage: residual {} must be 'keep' or 'release'", arg[iarg + 1]);
       residual_given = 1;
       iarg += 2;
     } else {
@@ -160,13 +166,17 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
     }
   }
   if (model == Model::BRITTLE && crack_speed > 0.0)
-    error->all(FLERR, "Fix sph/damage: 'speed' belongs to model softening (the paper's rule "
+    error->all(FLERR,
+               "Fix sph/damage: 'speed' belongs to model softening (the paper's rule "
                "fails a particle at once)");
   if (model == Model::BRITTLE && softening_keyword)
-    error->all(FLERR, "Fix sph/damage: '{}' belongs to model softening (the paper's rule has "
-               "no softening law, fracture energy or band)", softening_keyword);
+    error->all(FLERR,
+               "Fix sph/damage: '{}' belongs to model softening (the paper's rule has "
+               "no softening law, fracture energy or band)",
+               softening_keyword);
   if (model == Model::SOFTENING && residual_given)
-    error->all(FLERR, "Fix sph/damage: 'residual' belongs to model brittle; the softening "
+    error->all(FLERR,
+               "Fix sph/damage: 'residual' belongs to model brittle; the softening "
                "model keeps the compressive part of a cracked particle's stress");
   // the paper's rule cuts nothing unless asked; the crack band cuts pairs, seen past its
   // own cut, unless told otherwise (under cut yes its crack stalls: doc/fracture.md)
@@ -181,8 +191,10 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
     if (strcmp(fix->id, id) == 0) continue;    // the fix this one replaces
     auto other = dynamic_cast<FixSPHDamage *>(fix);
     if (other && other->stress_is_effective() != (effective_stress != 0))
-      error->all(FLERR, "Fix sph/damage {}: fix sph/damage {} runs the other model; one run "
-                 "takes one damage model", id, fix->id);
+      error->all(FLERR,
+                 "Fix sph/damage {}: fix sph/damage {} runs the other model; one run "
+                 "takes one damage model",
+                 id, fix->id);
   }
 
   scalar_flag = 1;
@@ -258,8 +270,10 @@ void FixSPHDamage::init()
         bands[t] = CrackBand(law, pair->material(t).youngs_modulus, strength, energy, band_width);
     }
   if (energy_field && model != Model::SOFTENING)
-    error->all(FLERR, "Fix sph/damage {}: energy_field belongs to model softening (the paper's "
-               "rule has no fracture energy)", id);
+    error->all(FLERR,
+               "Fix sph/damage {}: energy_field belongs to model softening (the paper's "
+               "rule has no fracture energy)",
+               id);
   strength_index = strength_field ? find_positive_field("strength_field", strength_field) : -1;
   energy_index = energy_field ? find_positive_field("energy_field", energy_field) : -1;
   check_types_present();
@@ -276,23 +290,25 @@ void FixSPHDamage::init_nonlocal_onset()
 {
   const double spacing = pair->particle_spacing();
   if (onset_radius < MIN_ONSET_RADIUS_SPACINGS * spacing && comm->me == 0)
-    error->warning(FLERR, "Fix sph/damage {}: nonlocal radius {:.4g} is less than {} particle "
+    error->warning(FLERR,
+                   "Fix sph/damage {}: nonlocal radius {:.4g} is less than {} particle "
                    "spacings ({:.4g}): the onset is averaged over too few particles to differ "
-                   "from the local rule", id, onset_radius, MIN_ONSET_RADIUS_SPACINGS, spacing);
+                   "from the local rule",
+                   id, onset_radius, MIN_ONSET_RADIUS_SPACINGS, spacing);
   // ghosts reach the pair's cutoff plus the skin, or farther if the user asked (the
   // neighbour lists, which set the former, are set up after the fixes)
   const double reach = onset_radius + neighbor->skin;
   const double ghosts = MAX(comm->get_comm_cutoff(), force->pair->cutforce + neighbor->skin);
   if (ghosts < reach)
-    error->all(FLERR, "Fix sph/damage {}: nonlocal radius {:.4g} needs ghost atoms to {:.4g} "
+    error->all(FLERR,
+               "Fix sph/damage {}: nonlocal radius {:.4g} needs ghost atoms to {:.4g} "
                "(R + neighbor skin), beyond the communication cutoff {:.4g}: add "
-               "'comm_modify cutoff {:.4g}' before the run", id, onset_radius, reach, ghosts,
-               reach);
+               "'comm_modify cutoff {:.4g}' before the run",
+               id, onset_radius, reach, ghosts, reach);
   // occasional, rebuilt after each re-neighbouring, with the skin that a perpetual list
   // has: a perpetual list longer than the pair's would become the parent of the others,
   // which LAMMPS then trims to nothing
-  neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL)
-      ->set_cutoff(reach);
+  neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL)->set_cutoff(reach);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -312,16 +328,20 @@ int FixSPHDamage::find_positive_field(const char *keyword, const char *name)
   int is_double = 0, cols = 0;
   const int index = atom->find_custom(name, is_double, cols);
   if (index < 0 || !is_double || cols != 0)
-    error->all(FLERR, "Fix sph/damage {}: {} d_{} is not a per-atom vector of floating-point "
-               "values (fix property/atom d_{})", id, keyword, name, name);
+    error->all(FLERR,
+               "Fix sph/damage {}: {} d_{} is not a per-atom vector of floating-point "
+               "values (fix property/atom d_{})",
+               id, keyword, name, name);
   const double *field = atom->dvector[index];
   int bad = 0, any_bad = 0;
   for (int i = 0; i < atom->nlocal; i++)
     if ((atom->mask[i] & groupbit) && !(field[i] > 0.0 && std::isfinite(field[i]))) bad = 1;
   MPI_Allreduce(&bad, &any_bad, 1, MPI_INT, MPI_MAX, world);
   if (any_bad)
-    error->all(FLERR, "Fix sph/damage {}: {} d_{} holds a value that is not > 0 for an atom "
-               "of the group", id, keyword, name);
+    error->all(FLERR,
+               "Fix sph/damage {}: {} d_{} holds a value that is not > 0 for an atom "
+               "of the group",
+               id, keyword, name);
   return index;
 }
 
@@ -349,7 +369,6 @@ double FixSPHDamage::strength_lost(int i) const
   return band.softened_share(band.history(d));
 }
 
-
 /* ----------------------------------------------------------------------
    tensile strength of local atom i: its own with a strength field
 ------------------------------------------------------------------------- */
@@ -374,30 +393,36 @@ void FixSPHDamage::check_types_present()
   for (int t = 1; t <= atom->ntypes; t++) {
     if (!all_present[t]) continue;
     if (!(strengths[t] > 0.0) && !strength_field)
-      error->all(FLERR, "Fix sph/damage {}: no tensile strength for atom type {}: give it in "
-                 "pair_coeff (sigma_t), with 'strength {} <value>' or a strength_field", id, t,
-                 t);
+      error->all(FLERR,
+                 "Fix sph/damage {}: no tensile strength for atom type {}: give it in "
+                 "pair_coeff (sigma_t), with 'strength {} <value>' or a strength_field",
+                 id, t, t);
     if (model != Model::SOFTENING) continue;
-    const double energy = energy_overrides[t] > 0.0 ? energy_overrides[t] : pair->fracture_energy(t);
+    const double energy = energy_overrides[t] > 0.0 ? energy_overrides[t]
+                                                    : pair->fracture_energy(t);
     if (!(energy > 0.0) && !energy_field)
-      error->all(FLERR, "Fix sph/damage {}: no fracture energy for atom type {}: give it in "
+      error->all(FLERR,
+                 "Fix sph/damage {}: no fracture energy for atom type {}: give it in "
                  "pair_coeff (G_f after sigma_t), with 'energy {} <value>', an energy_field, "
-                 "or use 'model brittle' for the paper's rule", id, t, t);
+                 "or use 'model brittle' for the paper's rule",
+                 id, t, t);
     // the faces of a crack must not part (leave each other's kernel) before it has taken
     // G_f: its opening at failure, about 2 G_f / sigma_t, must stay below the spacing
     const double opening = strengths[t] > 0.0 ? 2.0 * energy / strengths[t] : 0.0;
     if (opening > pair->particle_spacing() && comm->me == 0)
-      error->warning(FLERR, "Fix sph/damage {}: a crack of atom type {} opens {:.3g} (2 G_f / "
+      error->warning(FLERR,
+                     "Fix sph/damage {}: a crack of atom type {} opens {:.3g} (2 G_f / "
                      "sigma_t) before it carries no stress, more than the particle spacing "
                      "{:.3g}: its faces part early and it takes less than G_f (doc/fracture.md)",
                      id, t, opening, pair->particle_spacing());
     if (!strength_field && !energy_field && bands[t].snaps_back()) {
-      const double lch = CrackBand::characteristic_length(pair->material(t).youngs_modulus,
-                                                          strengths[t], energy);
-      error->all(FLERR, "Fix sph/damage {}: the crack band of atom type {} would snap back: its "
+      const double lch =
+          CrackBand::characteristic_length(pair->material(t).youngs_modulus, strengths[t], energy);
+      error->all(FLERR,
+                 "Fix sph/damage {}: the crack band of atom type {} would snap back: its "
                  "width l_c = {:.4g} (band {} x dp) must be below 2 l_ch = 2 E G_f / sigma_t^2 = "
-                 "{:.4g}; refine the particles or raise G_f", id, t, band_width, band_factor,
-                 2.0 * lch);
+                 "{:.4g}; refine the particles or raise G_f",
+                 id, t, band_width, band_factor, 2.0 * lch);
     }
   }
   // with per-atom fields every particle's own band must hold
@@ -408,10 +433,12 @@ void FixSPHDamage::check_types_present()
         snapping = MAX(snapping, atom->tag[i]);
     MPI_Allreduce(&snapping, &any_snapping, 1, MPI_LMP_TAGINT, MPI_MAX, world);
     if (any_snapping)
-      error->all(FLERR, "Fix sph/damage {}: the crack band of atom {} (its strength and "
+      error->all(FLERR,
+                 "Fix sph/damage {}: the crack band of atom {} (its strength and "
                  "fracture energy from the per-atom fields) would snap back: its width l_c = "
                  "{:.4g} must be below 2 l_ch = 2 E G_f / sigma_t^2; raise G_f or refine the "
-                 "particles", id, any_snapping, band_width);
+                 "particles",
+                 id, any_snapping, band_width);
   }
 }
 
@@ -515,9 +542,12 @@ bool FixSPHDamage::may_start(int i) const
 
 void FixSPHDamage::update(int from, int to, int integrated)
 {
-  if (model == Model::BRITTLE) fail_atoms(from, to, integrated);
-  else if (domain->dimension == 2) soften_atoms<2>(from, to, integrated);
-  else soften_atoms<3>(from, to, integrated);
+  if (model == Model::BRITTLE)
+    fail_atoms(from, to, integrated);
+  else if (domain->dimension == 2)
+    soften_atoms<2>(from, to, integrated);
+  else
+    soften_atoms<3>(from, to, integrated);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -682,7 +712,6 @@ double FixSPHDamage::compute_vector(int n)
   return totals[n];
 }
 
-
 /* ----------------------------------------------------------------------
    the energy taken away so far: rank 0 keeps the sum of all ranks
 ------------------------------------------------------------------------- */
@@ -706,8 +735,7 @@ void FixSPHDamage::restart(char *buf)
 
 /* ---------------------------------------------------------------------- */
 
-int FixSPHDamage::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/,
-                                    int * /*pbc*/)
+int FixSPHDamage::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/, int * /*pbc*/)
 {
   int m = 0;
   for (int k = 0; k < n; k++) {

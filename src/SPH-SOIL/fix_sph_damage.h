@@ -67,29 +67,29 @@ class FixSPHDamage : public Fix {
 
   Model model;
   SPHSoil::SofteningLaw law;
-  double band_factor;                     // l_c = band_factor * dp
-  int cut_pairs;                          // cracks cut pair interactions
+  double band_factor;    // l_c = band_factor * dp
+  int cut_pairs;         // cracks cut pair interactions
   bool see_through_own_cut;
-  int effective_stress;                   // the atoms' stress is effective (crack band)
-  bool keep_residual;                     // paper's rule: what a failed particle keeps
+  int effective_stress;    // the atoms' stress is effective (crack band)
+  bool keep_residual;      // paper's rule: what a failed particle keeps
   std::vector<double> strength_overrides, energy_overrides;    // 0 where pair_coeff's is used
-  std::vector<double> strengths;          // sigma_t per type
-  std::vector<SPHSoil::CrackBand> bands;  // per type
+  std::vector<double> strengths;                               // sigma_t per type
+  std::vector<SPHSoil::CrackBand> bands;                       // per type
   double band_width;
-  char *strength_field;                   // d_name of a per-atom strength, or nullptr
-  int strength_index;                     // its index among atom->dvector
-  char *energy_field;                     // d_name of a per-atom fracture energy, or nullptr
+  char *strength_field;    // d_name of a per-atom strength, or nullptr
+  int strength_index;      // its index among atom->dvector
+  char *energy_field;      // d_name of a per-atom fracture energy, or nullptr
   int energy_index;
-  double released;                        // energy the paper's rule took away, this rank
-  double onset_radius;                    // R of the nonlocal onset; 0: local
-  double crack_speed;                     // bound on a crack's speed; 0: none
-  int softened_bits;                      // mask bits of the atoms update() has softened
-  int cracking_here;                      // atoms of this rank still cracking after update()
-  bigint cracking_step;                   // the step of that count
-  class NeighList *list;                  // full, to R + skin (only with a nonlocal onset)
-  std::vector<double> opening;            // carried opening stress, local and ghost atoms
-  std::vector<double> volumes;            // m / rho in the group, else 0; local and ghost
-  std::vector<double> averaged;           // its average over R, local atoms of the step
+  double released;                 // energy the paper's rule took away, this rank
+  double onset_radius;             // R of the nonlocal onset; 0: local
+  double crack_speed;              // bound on a crack's speed; 0: none
+  int softened_bits;               // mask bits of the atoms update() has softened
+  int cracking_here;               // atoms of this rank still cracking after update()
+  bigint cracking_step;            // the step of that count
+  class NeighList *list;           // full, to R + skin (only with a nonlocal onset)
+  std::vector<double> opening;     // carried opening stress, local and ghost atoms
+  std::vector<double> volumes;     // m / rho in the group, else 0; local and ghost
+  std::vector<double> averaged;    // its average over R, local atoms of the step
   class PairSPHSolid *pair;
 
   void parse_per_type(const char *, const char *, const char *, std::vector<double> &);

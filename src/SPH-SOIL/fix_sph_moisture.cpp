@@ -24,8 +24,8 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "pair_sph_solid.h"
-#include "sph_control.h"
 #include "region.h"
+#include "sph_control.h"
 #include "sph_damage.h"
 #include "sph_input.h"
 #include "update.h"
@@ -40,14 +40,14 @@ using namespace SPHSoil;
 namespace {
 constexpr int DEFAULT_MAX_HOLD_UPDATES = 100;    // held updates in a row before drying resumes
 enum { TIME = 0, WATER, EVAPORATED, SURFACE, MEAN_WATER, STABLE_STEP, HELD_SHARE, NVALUES };
-constexpr int NSTATE = 5;                        // restart values
+constexpr int NSTATE = 5;    // restart values
 
 // N w_1 v_1 ... w_N v_N; the values must be >= 0 (or > 0 with positive)
 MoistureTable parse_table(const char *keyword, int &iarg, int narg, char **arg, bool positive,
                           LAMMPS *lmp)
 {
-  if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, std::string("fix sph/moisture ") + keyword,
-                                               lmp->error);
+  if (iarg + 2 > narg)
+    utils::missing_cmd_args(FLERR, std::string("fix sph/moisture ") + keyword, lmp->error);
   const int n = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
   if (n < 1)
     lmp->error->all(FLERR, "Fix sph/moisture: {} needs at least one point, not {}", keyword,
@@ -59,9 +59,11 @@ MoistureTable parse_table(const char *keyword, int &iarg, int narg, char **arg, 
     w[k] = utils::numeric(FLERR, arg[iarg + 2 + 2 * k], false, lmp);
     v[k] = utils::numeric(FLERR, arg[iarg + 3 + 2 * k], false, lmp);
     if (!std::isfinite(w[k]) || !std::isfinite(v[k]) || (positive ? !(v[k] > 0.0) : v[k] < 0.0))
-      lmp->error->all(FLERR, "Fix sph/moisture: {} point {} ({} {}) must have a finite water "
-                      "content and a value {}", keyword, k + 1, arg[iarg + 2 + 2 * k],
-                      arg[iarg + 3 + 2 * k], positive ? "> 0" : ">= 0");
+      lmp->error->all(FLERR,
+                      "Fix sph/moisture: {} point {} ({} {}) must have a finite water "
+                      "content and a value {}",
+                      keyword, k + 1, arg[iarg + 2 + 2 * k], arg[iarg + 3 + 2 * k],
+                      positive ? "> 0" : ">= 0");
   }
   MoistureTable table(w, v);
   if (!table.valid())
@@ -82,14 +84,13 @@ MoistureTable parse_table(const char *keyword, int &iarg, int narg, char **arg, 
 
 FixSPHMoisture::FixSPHMoisture(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), drying_step(0.0), evaporation_flux(0.0), transfer_coefficient(0.0),
-    residual_water(0.0), region(nullptr),
-    fixed_groupbit(0), sealed(true), crack_faces(FACES_CUT), shrinkage_coefficient(0.0),
-    shrinkage_limit(0.0), rule(ShrinkageRule::PAPER), kinetic_ratio(0.0),
-    max_hold_updates(DEFAULT_MAX_HOLD_UPDATES), drying_time(0.0), evaporated(0.0),
-    held_updates(0.0), done_updates(0.0), holding_for(0), last_ratio(0.0), drying_step_done(-1),
-    shrank_this_step(false), surface_area(0.0), stable_step(0.0), field_index(-1),
-    surface_index(-1),
-    area_factor(0.0), laplacian_factor(1.0), eta_sq(0.0), pair(nullptr), list(nullptr)
+    residual_water(0.0), region(nullptr), fixed_groupbit(0), sealed(true), crack_faces(FACES_CUT),
+    shrinkage_coefficient(0.0), shrinkage_limit(0.0), rule(ShrinkageRule::PAPER),
+    kinetic_ratio(0.0), max_hold_updates(DEFAULT_MAX_HOLD_UPDATES), drying_time(0.0),
+    evaporated(0.0), held_updates(0.0), done_updates(0.0), holding_for(0), last_ratio(0.0),
+    drying_step_done(-1), shrank_this_step(false), surface_area(0.0), stable_step(0.0),
+    field_index(-1), surface_index(-1), area_factor(0.0), laplacian_factor(1.0), eta_sq(0.0),
+    pair(nullptr), list(nullptr)
 {
   if (!atom->style_match("sph/solid"))
     error->all(FLERR, "Fix sph/moisture requires atom_style sph/solid");
@@ -101,8 +102,10 @@ FixSPHMoisture::FixSPHMoisture(LAMMPS *lmp, int narg, char **arg) :
     if (strcmp(arg[iarg], "field") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/moisture field", error);
       if (!utils::strmatch(arg[iarg + 1], "^d_"))
-        error->all(FLERR, "Fix sph/moisture: field {} must name a per-atom vector d_name of "
-                   "fix property/atom", arg[iarg + 1]);
+        error->all(FLERR,
+                   "Fix sph/moisture: field {} must name a per-atom vector d_name of "
+                   "fix property/atom",
+                   arg[iarg + 1]);
       field = arg[iarg + 1] + 2;
       iarg += 2;
     } else if (strcmp(arg[iarg], "diffusivity") == 0) {
@@ -143,8 +146,10 @@ FixSPHMoisture::FixSPHMoisture(LAMMPS *lmp, int narg, char **arg) :
                      arg[iarg + 2]);
         residual_water = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
         if (!(residual_water >= 0.0) || !std::isfinite(residual_water))
-          error->all(FLERR, "Fix sph/moisture: evaporation transfer air water content {} must "
-                     "be >= 0", arg[iarg + 3]);
+          error->all(FLERR,
+                     "Fix sph/moisture: evaporation transfer air water content {} must "
+                     "be >= 0",
+                     arg[iarg + 3]);
         iarg += 4;
       } else {
         error->all(FLERR, "Fix sph/moisture: evaporation {} must be 'flux' or 'transfer'",
@@ -203,7 +208,8 @@ FixSPHMoisture::FixSPHMoisture(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "Fix sph/moisture: shrinkage limit {} must be >= 0", arg[iarg + 2]);
       iarg += 3;
       if (iarg < narg && strcmp(arg[iarg], "rule") == 0) {
-        if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/moisture shrinkage rule", error);
+        if (iarg + 2 > narg)
+          utils::missing_cmd_args(FLERR, "fix sph/moisture shrinkage rule", error);
         if (!shrinkage_rule_named(arg[iarg + 1], rule))
           error->all(FLERR, "Fix sph/moisture: shrinkage rule {} must be 'paper' or 'eigenstrain'",
                      arg[iarg + 1]);
@@ -212,8 +218,10 @@ FixSPHMoisture::FixSPHMoisture(LAMMPS *lmp, int narg, char **arg) :
     } else if (strcmp(arg[iarg], "property") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/moisture property", error);
       if (!utils::strmatch(arg[iarg + 1], "^d_"))
-        error->all(FLERR, "Fix sph/moisture: property {} must name a per-atom vector d_name of "
-                   "fix property/atom", arg[iarg + 1]);
+        error->all(FLERR,
+                   "Fix sph/moisture: property {} must name a per-atom vector d_name of "
+                   "fix property/atom",
+                   arg[iarg + 1]);
       const std::string name = arg[iarg + 1] + 2;
       for (const auto &other : properties)
         if (other.name == name)
@@ -223,8 +231,10 @@ FixSPHMoisture::FixSPHMoisture(LAMMPS *lmp, int narg, char **arg) :
     } else if (strcmp(arg[iarg], "surface") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/moisture surface", error);
       if (!utils::strmatch(arg[iarg + 1], "^d_"))
-        error->all(FLERR, "Fix sph/moisture: surface {} must name a per-atom vector d_name of "
-                   "fix property/atom", arg[iarg + 1]);
+        error->all(FLERR,
+                   "Fix sph/moisture: surface {} must name a per-atom vector d_name of "
+                   "fix property/atom",
+                   arg[iarg + 1]);
       surface_field = arg[iarg + 1] + 2;
       iarg += 2;
     } else if (strcmp(arg[iarg], "control") == 0) {
@@ -253,8 +263,7 @@ FixSPHMoisture::FixSPHMoisture(LAMMPS *lmp, int narg, char **arg) :
     error->all(FLERR, "Fix sph/moisture: the drying step is required ('dt T')");
   for (const auto &property : properties)
     if (property.name == field)
-      error->all(FLERR, "Fix sph/moisture: property d_{} cannot be the water content field",
-                 field);
+      error->all(FLERR, "Fix sph/moisture: property d_{} cannot be the water content field", field);
   if (surface_field == field)
     error->all(FLERR, "Fix sph/moisture: surface d_{} cannot be the water content field", field);
   for (const auto &property : properties)
@@ -299,22 +308,26 @@ void FixSPHMoisture::init()
   int is_double, cols;
   field_index = atom->find_custom(field.c_str(), is_double, cols);
   if (field_index < 0 || !is_double || cols != 0)
-    error->all(FLERR, "Fix sph/moisture {}: field d_{} is not a per-atom vector of "
-               "floating-point values (fix property/atom d_{})", id, field, field);
+    error->all(FLERR,
+               "Fix sph/moisture {}: field d_{} is not a per-atom vector of "
+               "floating-point values (fix property/atom d_{})",
+               id, field, field);
   for (auto &property : properties) {
     property.index = atom->find_custom(property.name.c_str(), is_double, cols);
     if (property.index < 0 || !is_double || cols != 0)
-      error->all(FLERR, "Fix sph/moisture {}: property d_{} is not a per-atom vector of "
-                 "floating-point values (fix property/atom d_{})", id, property.name,
-                 property.name);
+      error->all(FLERR,
+                 "Fix sph/moisture {}: property d_{} is not a per-atom vector of "
+                 "floating-point values (fix property/atom d_{})",
+                 id, property.name, property.name);
   }
   surface_index = -1;
   if (!surface_field.empty()) {
     surface_index = atom->find_custom(surface_field.c_str(), is_double, cols);
     if (surface_index < 0 || !is_double || cols != 0)
-      error->all(FLERR, "Fix sph/moisture {}: surface d_{} is not a per-atom vector of "
-                 "floating-point values (fix property/atom d_{})", id, surface_field,
-                 surface_field);
+      error->all(FLERR,
+                 "Fix sph/moisture {}: surface d_{} is not a per-atom vector of "
+                 "floating-point values (fix property/atom d_{})",
+                 id, surface_field, surface_field);
   }
 
   // every type of the group needs its diffusivity
@@ -325,12 +338,15 @@ void FixSPHMoisture::init()
   int any_missing = 0;
   MPI_Allreduce(&missing, &any_missing, 1, MPI_INT, MPI_MAX, world);
   if (any_missing)
-    error->all(FLERR, "Fix sph/moisture {}: no diffusivity for atom type {} of the group "
-               "('diffusivity {} D')", id, any_missing, any_missing);
+    error->all(FLERR,
+               "Fix sph/moisture {}: no diffusivity for atom type {} of the group "
+               "('diffusivity {} D')",
+               id, any_missing, any_missing);
 
   moduli.assign(atom->ntypes + 1, 0.0);
   for (int t = 1; t <= atom->ntypes; t++)
-    if (pair->material(t).youngs_modulus > 0.0) moduli[t] = shrinkage_modulus(rule, pair->material(t));
+    if (pair->material(t).youngs_modulus > 0.0)
+      moduli[t] = shrinkage_modulus(rule, pair->material(t));
 
   region = nullptr;
   if (!region_id.empty()) {
@@ -366,7 +382,8 @@ double *FixSPHMoisture::water() const
 
 double FixSPHMoisture::diffusivity(int type, double w) const
 {
-  return diffusivity_factor.empty() ? diffusivities[type] : diffusivities[type] * diffusivity_factor(w);
+  return diffusivity_factor.empty() ? diffusivities[type]
+                                    : diffusivities[type] * diffusivity_factor(w);
 }
 
 /* ----------------------------------------------------------------------
@@ -383,8 +400,10 @@ void FixSPHMoisture::check_water(const char *when)
   tagint any_bad = 0;
   MPI_Allreduce(&bad, &any_bad, 1, MPI_LMP_TAGINT, MPI_MAX, world);
   if (any_bad)
-    error->all(FLERR, "Fix sph/moisture {}: atom {} has a water content d_{} that is negative or "
-               "not finite {}", id, any_bad, field, when);
+    error->all(FLERR,
+               "Fix sph/moisture {}: atom {} has a water content d_{} that is negative or "
+               "not finite {}",
+               id, any_bad, field, when);
 }
 
 /* ----------------------------------------------------------------------
@@ -400,8 +419,10 @@ void FixSPHMoisture::setup(int /*vflag*/)
   dry(false);
   check_stable_step();
   if (comm->me == 0)
-    utils::logmesg(lmp, "Fix sph/moisture {}: drying step {:.6g} every {} steps (stable {:.6g}), "
-                   "free surface {:.6g}\n", id, drying_step, nevery, stable_step, surface_area);
+    utils::logmesg(lmp,
+                   "Fix sph/moisture {}: drying step {:.6g} every {} steps (stable {:.6g}), "
+                   "free surface {:.6g}\n",
+                   id, drying_step, nevery, stable_step, surface_area);
   update_properties();
 }
 
@@ -497,9 +518,11 @@ void FixSPHMoisture::dry(bool advance)
       colour[1] += g * dy;
       colour[2] += g * dz;
       if (!soil) continue;    // no water through the base
-      const double c = passing * diffusion_coefficient(volume_i, volume_j, rho[i], rho[j],
-          laplacian_factor * harmonic_mean(own_diffusivity[i], own_diffusivity[j]),
-          grad_over_r, rsq, eta_sq);
+      const double c = passing *
+          diffusion_coefficient(volume_i, volume_j, rho[i], rho[j],
+                                laplacian_factor *
+                                    harmonic_mean(own_diffusivity[i], own_diffusivity[j]),
+                                grad_over_r, rsq, eta_sq);
       flow += c * (w[i] - w[j]);
       coupling += c;
     }
@@ -533,13 +556,13 @@ void FixSPHMoisture::dry(bool advance)
     double updated = w[i] - drying_step * outflow[i] / rmass[i];
     if ((evaporation_flux > 0.0 || transfer_coefficient > 0.0) &&
         (!region || region->match(x[i][0], x[i][1], x[i][2]))) {
-      const double flux = surface_flux(evaporation_flux, transfer_coefficient, updated,
-                                       residual_water);
-      const double lost = evaporated_water(flux, area[i], drying_step, rmass[i], updated,
-                                           residual_water);
+      const double flux =
+          surface_flux(evaporation_flux, transfer_coefficient, updated, residual_water);
+      const double lost =
+          evaporated_water(flux, area[i], drying_step, rmass[i], updated, residual_water);
       // a particle dried to the residual stays there exactly
       updated = lost < rmass[i] * (updated - residual_water) ? updated - lost / rmass[i]
-                                                            : residual_water;
+                                                             : residual_water;
       local_evaporated += lost;
     }
     new_water[i] = updated;
@@ -561,7 +584,8 @@ void FixSPHMoisture::dry(bool advance)
 void FixSPHMoisture::check_stable_step()
 {
   if (drying_step > stable_step)
-    error->all(FLERR, "Fix sph/moisture {}: drying step dt {:.6g} exceeds the stable step "
+    error->all(FLERR,
+               "Fix sph/moisture {}: drying step dt {:.6g} exceeds the stable step "
                "{:.6g} of explicit diffusion (the least m_a / sum_b c_ab) at step {}; lower dt",
                id, drying_step, stable_step, update->ntimestep);
 }

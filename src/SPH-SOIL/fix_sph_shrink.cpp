@@ -38,8 +38,8 @@ namespace {
 constexpr double DEFAULT_TARGET_STRAIN = 0.05;    // the paper's 5 % contraction
 constexpr int DEFAULT_CHECK_EVERY = 10;           // steps between the control's checks
 enum { APPLIED = 0, ENERGY_RATIO, HELD_SHARE, FORCED_RESUMES, NVALUES };
-constexpr int NSTATE = 8;                         // restart values
-}
+constexpr int NSTATE = 8;    // restart values
+}    // namespace
 
 /* ----------------------------------------------------------------------
    fix ID group sph/shrink ramp steps N | ramp time T [strain eps] [rule paper|eigenstrain]
@@ -47,12 +47,12 @@ constexpr int NSTATE = 8;                         // restart values
 ------------------------------------------------------------------------- */
 
 FixSPHShrink::FixSPHShrink(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), target_strain(DEFAULT_TARGET_STRAIN), ramp_by_time(0),
-    ramp_length(0.0), rule(ShrinkageRule::PAPER), started(0), ramp_start(0.0),
-    applied_strain(0.0), kinetic_ratio(0.0), check_every(DEFAULT_CHECK_EVERY), max_hold(-1.0),
-    law(ControlLaw::HOLD), withheld(0.0), hold_start(0.0), last_ratio(0.0), steps_held(0.0),
-    steps_loaded(0.0), forced_resumes(0.0), steady_memory(0.0), mean_velocity(nullptr),
-    increment_step(-1), step_increment(0.0), pair(nullptr)
+    Fix(lmp, narg, arg), target_strain(DEFAULT_TARGET_STRAIN), ramp_by_time(0), ramp_length(0.0),
+    rule(ShrinkageRule::PAPER), started(0), ramp_start(0.0), applied_strain(0.0),
+    kinetic_ratio(0.0), check_every(DEFAULT_CHECK_EVERY), max_hold(-1.0), law(ControlLaw::HOLD),
+    withheld(0.0), hold_start(0.0), last_ratio(0.0), steps_held(0.0), steps_loaded(0.0),
+    forced_resumes(0.0), steady_memory(0.0), mean_velocity(nullptr), increment_step(-1),
+    step_increment(0.0), pair(nullptr)
 {
   int iarg = 3;
   while (iarg < narg) {
@@ -93,7 +93,8 @@ FixSPHShrink::FixSPHShrink(LAMMPS *lmp, int narg, char **arg) :
       iarg += 3;
       while (iarg < narg) {
         if (strcmp(arg[iarg], "every") == 0) {
-          if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/shrink control every", error);
+          if (iarg + 2 > narg)
+            utils::missing_cmd_args(FLERR, "fix sph/shrink control every", error);
           check_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
           if (check_every < 1)
             error->all(FLERR, "Fix sph/shrink: control every {} must be >= 1", arg[iarg + 1]);
@@ -195,22 +196,25 @@ void FixSPHShrink::init()
   for (int t = 1; t <= atom->ntypes; t++) {
     if (!(moduli[t] > 0.0)) continue;
     const double free = target_strain * moduli[t] / (3.0 * pair->material(t).bulk_modulus());
-    utils::logmesg(lmp, "Fix sph/shrink {}: rule {}, target eps_s {}: a free body of type {} "
-                   "contracts by {:.4g} ({:.3g} %){}\n", id,
-                   shrinkage_rule_name(rule), target_strain, t,
-                   free, 100.0 * free,
+    utils::logmesg(lmp,
+                   "Fix sph/shrink {}: rule {}, target eps_s {}: a free body of type {} "
+                   "contracts by {:.4g} ({:.3g} %){}\n",
+                   id, shrinkage_rule_name(rule), target_strain, t, free, 100.0 * free,
                    rule == ShrinkageRule::PAPER ? " = (1 - 2 nu) eps_s" : "");
   }
   if (kinetic_ratio > 0.0)
-    utils::logmesg(lmp, "Fix sph/shrink {}: control kinetic {} every {} steps, law {}, holds of "
-                   "at most {:.6g} time units\n", id, kinetic_ratio, check_every,
-                   control_law_name(law), max_hold);
+    utils::logmesg(lmp,
+                   "Fix sph/shrink {}: control kinetic {} every {} steps, law {}, holds of "
+                   "at most {:.6g} time units\n",
+                   id, kinetic_ratio, check_every, control_law_name(law), max_hold);
   if (steady_memory > 0.0) {
-    utils::logmesg(lmp, "Fix sph/shrink {}: kinetic energy of the departure from each atom's "
-                   "mean velocity over {:.6g} time units (steady motion is not counted)\n", id,
-                   steady_memory);
+    utils::logmesg(lmp,
+                   "Fix sph/shrink {}: kinetic energy of the departure from each atom's "
+                   "mean velocity over {:.6g} time units (steady motion is not counted)\n",
+                   id, steady_memory);
     if (steady_memory < check_every * update->dt)
-      error->warning(FLERR, "Fix sph/shrink: control steady {} is shorter than the {} steps "
+      error->warning(FLERR,
+                     "Fix sph/shrink: control steady {} is shorter than the {} steps "
                      "between checks: the measure is the velocity's change between checks",
                      steady_memory, check_every);
   }
@@ -367,7 +371,7 @@ void FixSPHShrink::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
   const double state[NSTATE] = {(double) started, ramp_start, applied_strain, withheld,
-                                hold_start, steps_held, steps_loaded, forced_resumes};
+                                hold_start,       steps_held, steps_loaded,   forced_resumes};
   const int size = sizeof(state);
   fwrite(&size, sizeof(int), 1, fp);
   fwrite(state, sizeof(double), NSTATE, fp);

@@ -52,30 +52,30 @@ class FixSPHShrink : public Fix {
 
  private:
   double target_strain;
-  int ramp_by_time;           // 1: ramp over simulated time, 0: over steps
-  double ramp_length;         // steps or time units
+  int ramp_by_time;      // 1: ramp over simulated time, 0: over steps
+  double ramp_length;    // steps or time units
   SPHSoil::ShrinkageRule rule;
   int started;
-  double ramp_start;          // step or time at which the ramp began
-  double applied_strain;      // shrinkage applied so far
+  double ramp_start;        // step or time at which the ramp began
+  double applied_strain;    // shrinkage applied so far
   std::vector<double> moduli;
 
   // quasi-static control: the shrinkage holds (law hold) or slows (law scale) while the
   // group's kinetic energy exceeds kinetic_ratio times its strain energy, for at most
   // max_hold time units in a row
-  double kinetic_ratio;       // 0: no control, the plain ramp
+  double kinetic_ratio;    // 0: no control, the plain ramp
   int check_every;
   double max_hold;
   SPHSoil::ControlLaw law;
-  double withheld;            // share of the ramp's rate withheld until the next check
-  double hold_start;          // time at which the present hold began
-  double last_ratio;          // kinetic over strain energy at the last check
+  double withheld;      // share of the ramp's rate withheld until the next check
+  double hold_start;    // time at which the present hold began
+  double last_ratio;    // kinetic over strain energy at the last check
   double steps_held, steps_loaded, forced_resumes;
   // 'steady M': the kinetic energy is that of each atom's departure from its running mean
   // velocity over M time units, sampled at the checks (0: of the whole velocity)
   double steady_memory;
   double **mean_velocity;
-  bigint increment_step;      // step whose increment was last handed out
+  bigint increment_step;    // step whose increment was last handed out
   double step_increment;
   class PairSPHSolid *pair;
   // the damage fixes with a crack speed: the control also holds the load while a crack runs

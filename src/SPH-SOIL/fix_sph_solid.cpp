@@ -107,8 +107,10 @@ void FixSPHSolid::init()
   int any_overlap = 0;
   MPI_Allreduce(&overlap, &any_overlap, 1, MPI_INT, MPI_MAX, world);
   if (any_overlap)
-    error->all(FLERR, "Fix sph/solid {}: the groups of two sph/damage fixes share atoms; give "
-               "each atom one damage rule", id);
+    error->all(FLERR,
+               "Fix sph/solid {}: the groups of two sph/damage fixes share atoms; give "
+               "each atom one damage rule",
+               id);
 
   dtv = update->dt;
   dtf = 0.5 * update->dt * force->ftm2v;
@@ -133,13 +135,16 @@ void FixSPHSolid::check_timestep()
 {
   const double stable = stable_timestep();
   if (comm->me == 0)
-    utils::logmesg(lmp, "Fix {} {}: P-wave speed {:.6g}, h {:.6g}, stable timestep "
-                   "{:.6g} (cfl {}), timestep {:.6g}\n", style, id, pair->max_sound_speed(),
-                   pair->smoothing_length(), stable, cfl, update->dt);
+    utils::logmesg(lmp,
+                   "Fix {} {}: P-wave speed {:.6g}, h {:.6g}, stable timestep "
+                   "{:.6g} (cfl {}), timestep {:.6g}\n",
+                   style, id, pair->max_sound_speed(), pair->smoothing_length(), stable, cfl,
+                   update->dt);
   if (update->dt > stable)
-    error->all(FLERR, "Fix sph/solid {}: timestep {:.6g} exceeds the stable timestep {:.6g} = "
-               "cfl h / c with cfl {}, h {:.6g}, c {:.6g}; lower the timestep", id, update->dt,
-               stable, cfl, pair->smoothing_length(), pair->max_sound_speed());
+    error->all(FLERR,
+               "Fix sph/solid {}: timestep {:.6g} exceeds the stable timestep {:.6g} = "
+               "cfl h / c with cfl {}, h {:.6g}, c {:.6g}; lower the timestep",
+               id, update->dt, stable, cfl, pair->smoothing_length(), pair->max_sound_speed());
 }
 
 /* ---------------------------------------------------------------------- */
@@ -173,7 +178,8 @@ int FixSPHSolid::drift_atoms(int from, int to)
         v[i][k] += dtfm * f[i][k];
         x[i][k] += dtv * v[i][k];
       }
-      const double step_sq = dtv * dtv * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+      const double step_sq =
+          dtv * dtv * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
       if (!(step_sq < limit)) blown = MAX(blown, i);
     }
   return blown;
@@ -189,10 +195,12 @@ int FixSPHSolid::drift_loop()
 void FixSPHSolid::report_blow_up(int i, const char *what)
 {
   const double *v = atom->v[i];
-  error->one(FLERR, "Fix sph/solid {}: atom {} {} at step {} (velocity {:.4g} {:.4g} {:.4g}, "
+  error->one(FLERR,
+             "Fix sph/solid {}: atom {} {} at step {} (velocity {:.4g} {:.4g} {:.4g}, "
              "density {:.4g}); the run is unstable: lower the timestep (now {:.4g}, stable "
-             "{:.4g}) or check the loading", id, atom->tag[i], what, update->ntimestep, v[0], v[1],
-             v[2], atom->rho[i], update->dt, stable_timestep());
+             "{:.4g}) or check the loading",
+             id, atom->tag[i], what, update->ntimestep, v[0], v[1], v[2], atom->rho[i], update->dt,
+             stable_timestep());
 }
 
 /* ---------------------------------------------------------------------- */

@@ -55,7 +55,7 @@ class FixSPHSolid : public Fix {
   std::vector<FixSPHShrink *> shrinks;
   std::vector<double> shrink_increments;    // this step's shrinkage, one per shrink fix
   std::vector<FixSPHMoisture *> moistures;
-  std::vector<const double *> drying_increments;    // this step's, per atom; nullptr: none
+  std::vector<const double *> drying_increments;        // this step's, per atom; nullptr: none
   const double *const *velocity_gradients = nullptr;    // this step's, the pair's first pass
   std::vector<FixSPHDamage *> damages;
   int rate_scaled_groupbits;    // atoms whose stress rate the paper's rule scales by 1 - d

@@ -45,7 +45,7 @@ constexpr double DEFAULT_STIFFNESS_FACTOR = 2.0;
 // modulus, is the normal stiffness of that half spacing of soil, stable at the CFL step
 constexpr double CONTACT_GAP = 0.25;
 constexpr double CONTACT_STIFFNESS_FACTOR = 2.0;
-}
+}    // namespace
 
 /* ----------------------------------------------------------------------
    fix ID group sph/wall face coord [velocity vx vy vz] [beta_max value]
@@ -103,7 +103,8 @@ FixSPHWall::FixSPHWall(LAMMPS *lmp, int narg, char **arg) :
     }
   }
   if (stiffness_given > 0.0 && !slips())
-    error->all(FLERR, "Fix sph/wall: shear_stiffness needs shear_strength: a bonded base has "
+    error->all(FLERR,
+               "Fix sph/wall: shear_stiffness needs shear_strength: a bonded base has "
                "no interface of its own");
 
   if (slips()) {
@@ -158,8 +159,10 @@ void FixSPHWall::init()
       int any = 0;
       MPI_Allreduce(&overlap, &any, 1, MPI_INT, MPI_MAX, world);
       if (any)
-        error->all(FLERR, "Fix sph/wall {}: its virtual particles are also integrated by fix "
-                   "sph/solid {}; keep the two groups apart", id, fix->id);
+        error->all(FLERR,
+                   "Fix sph/wall {}: its virtual particles are also integrated by fix "
+                   "sph/solid {}; keep the two groups apart",
+                   id, fix->id);
     }
   }
 
@@ -183,15 +186,21 @@ void FixSPHWall::init()
   MPI_Allreduce(misplaced, first_misplaced, 2, MPI_LMP_TAGINT, MPI_MIN, world);
   MPI_Allreduce(&deepest, &all_deepest, 1, MPI_DOUBLE, MPI_MAX, world);
   if (first_misplaced[0] != MAXTAGINT)
-    error->all(FLERR, "Fix sph/wall {}: virtual particle {} lies on the material side of the "
-               "wall plane {} = {}", id, first_misplaced[0], "xyz"[axis], plane);
+    error->all(FLERR,
+               "Fix sph/wall {}: virtual particle {} lies on the material side of the "
+               "wall plane {} = {}",
+               id, first_misplaced[0], "xyz"[axis], plane);
   if (first_misplaced[1] != MAXTAGINT)
-    error->all(FLERR, "Fix sph/wall {}: particle {} of the material lies on or behind the "
-               "wall plane {} = {}", id, first_misplaced[1], "xyz"[axis], plane);
+    error->all(FLERR,
+               "Fix sph/wall {}: particle {} of the material lies on or behind the "
+               "wall plane {} = {}",
+               id, first_misplaced[1], "xyz"[axis], plane);
   const double support = force->pair->cutforce;
   if (group->count(igroup) > 0 && all_deepest < 0.75 * support && comm->me == 0)
-    error->warning(FLERR, "Fix sph/wall {}: virtual layers reach {:.4g} below the plane, less "
-                   "than 3/4 of the kernel support {:.4g}", id, all_deepest, support);
+    error->warning(FLERR,
+                   "Fix sph/wall {}: virtual layers reach {:.4g} below the plane, less "
+                   "than 3/4 of the kernel support {:.4g}",
+                   id, all_deepest, support);
 
   spacing = pair->particle_spacing();
   contact_stiffness.assign(atom->ntypes + 1, 0.0);
@@ -279,8 +288,8 @@ void FixSPHWall::post_force(int /*vflag*/)
     }
     for (int k = 0; k < 3; k++) f[i][k] += area * traction[k];
     held += 1.0;
-    traction_sum += sqrt(traction[0] * traction[0] + traction[1] * traction[1] +
-                         traction[2] * traction[2]);
+    traction_sum +=
+        sqrt(traction[0] * traction[0] + traction[1] * traction[1] + traction[2] * traction[2]);
   }
   held_local[0] = held;
   held_local[1] = slipping;

@@ -62,19 +62,19 @@ class FixSPHWall : public Fix {
   bigint neighbor_builds() const { return neighbor_build_count; }
 
  private:
-  int axis;       // 0, 1, 2 for x, y, z
-  int side;       // +1: material above the plane (lo face), -1: below (hi face)
+  int axis;    // 0, 1, 2 for x, y, z
+  int side;    // +1: material above the plane (lo face), -1: below (hi face)
   double plane;
   double wall_velocity[3];
   double max_beta;
   double interface_shear;
-  double stiffness_given;          // k of the shear_stiffness keyword, 0: 2 G / dp
-  std::vector<double> stiffness;   // per type, k of the interface (pressure / length)
-  std::vector<double> contact_stiffness;   // per type, the plane's normal penalty
-  double spacing;                  // dp of pair sph/solid
-  int material_groupbits;          // the particles the interface can hold
-  double **anchor;                 // per atom, where the interface holds it (NaN: nowhere)
-  int anchor_rows;                 // rows of anchor allocated
+  double stiffness_given;                   // k of the shear_stiffness keyword, 0: 2 G / dp
+  std::vector<double> stiffness;            // per type, k of the interface (pressure / length)
+  std::vector<double> contact_stiffness;    // per type, the plane's normal penalty
+  double spacing;                           // dp of pair sph/solid
+  int material_groupbits;                   // the particles the interface can hold
+  double **anchor;                          // per atom, where the interface holds it (NaN: nowhere)
+  int anchor_rows;                          // rows of anchor allocated
   // this rank's particles held and slipping, and the sum of their tractions' magnitudes
   double held_local[3];
   double dtv;

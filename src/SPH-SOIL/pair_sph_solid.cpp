@@ -61,7 +61,8 @@ const char cite_sph_soil[] =
 constexpr int GRADIENT = 0, NGRADIENT = 9, MOMENT = 9;
 constexpr int DISPLACEMENT_GRADIENT = 15, WALL_MOMENT = 24;
 static_assert(MOMENT + 6 == PairSPHSolid::NFIRST_PASS, "the first pass's row: gradient, moment");
-static_assert(DISPLACEMENT_GRADIENT == PairSPHSolid::NFIRST_PASS && DISPLACEMENT_GRADIENT >= NTERMS &&
+static_assert(DISPLACEMENT_GRADIENT == PairSPHSolid::NFIRST_PASS &&
+                  DISPLACEMENT_GRADIENT >= NTERMS &&
                   WALL_MOMENT + 6 == PairSPHSolid::NFIRST_PASS_HOURGLASS,
               "the hourglass row: the first pass's, displacement gradient, walls' moment");
 static_assert(PairSPHSolid::NFIRST_PASS >= NTERMS, "the force terms fit a first-pass row");
@@ -120,23 +121,22 @@ inline double wall_separation(const double *xa, const double *xb, bool planar, d
 
 PairSPHSolid::PairSPHSolid(LAMMPS *lmp) :
     Pair(lmp), spacing(0.0), stress_offset(0.0), mean_sound_speed(nullptr),
-    hourglass_modulus(nullptr), cutoff(0.0), inv_kernel_at_spacing(0.0),
-    viscosity_h_sq_eps(0.0), nmax(0), scratch(nullptr), first_pass_width(NFIRST_PASS),
-    displacement(nullptr), hourglass_active(0), volume(nullptr),
-    moments_current(0), scratch_holds(SCRATCH_EMPTY), last_gradient_step(-1), crack_flag(0),
-    through_own_cut(0.0),
-    crack_active(0), effective_stress_flag(0), crack_cut(nullptr), crack_field(nullptr),
-    crack_zone(nullptr), crack_field_step(-1), comm_stage(COMM_TERMS),
-    wall_groupbits(0), list_epoch(0), wall_pairs_build({-1, -1})
+    hourglass_modulus(nullptr), cutoff(0.0), inv_kernel_at_spacing(0.0), viscosity_h_sq_eps(0.0),
+    nmax(0), scratch(nullptr), first_pass_width(NFIRST_PASS), displacement(nullptr),
+    hourglass_active(0), volume(nullptr), moments_current(0), scratch_holds(SCRATCH_EMPTY),
+    last_gradient_step(-1), crack_flag(0), through_own_cut(0.0), crack_active(0),
+    effective_stress_flag(0), crack_cut(nullptr), crack_field(nullptr), crack_zone(nullptr),
+    crack_field_step(-1), comm_stage(COMM_TERMS), wall_groupbits(0), list_epoch(0),
+    wall_pairs_build({-1, -1})
 {
   if (lmp->citeme) lmp->citeme->add(cite_sph_soil);
   set_defaults();
   single_enable = 0;
   restartinfo = 1;
   writedata = 1;
-  manybody_flag = 1;    // forces depend on per-atom state, not on pair distances alone
-  comm_forward = NTERMS + 3;          // terms, density, damage and cut
-  comm_reverse = NFIRST_PASS + 1;       // first-pass sums and the density rate
+  manybody_flag = 1;                 // forces depend on per-atom state, not on pair distances alone
+  comm_forward = NTERMS + 3;         // terms, density, damage and cut
+  comm_reverse = NFIRST_PASS + 1;    // first-pass sums and the density rate
 }
 
 /* ---------------------------------------------------------------------- */
@@ -240,7 +240,7 @@ void PairSPHSolid::settings(int narg, char **arg)
       if (!(hourglass_alpha >= 0.0 && hourglass_alpha <= MAX_HOURGLASS))
         error->all(FLERR, "Pair style sph/solid: hourglass alpha {} must lie in [0, {}]",
                    arg[iarg + 1], MAX_HOURGLASS);
-          iarg += 2;
+      iarg += 2;
     } else if (strcmp(arg[iarg], "artificial_stress") == 0) {
       if (iarg + 2 > narg)
         utils::missing_cmd_args(FLERR, "pair_style sph/solid artificial_stress", error);
@@ -330,17 +330,22 @@ void PairSPHSolid::coeff(int narg, char **arg)
   if (strcmp(arg[2], "file") == 0) {
     if (narg < 5) utils::missing_cmd_args(FLERR, "pair_coeff sph/solid file", error);
     if (narg > 5)
-      error->all(FLERR, "Pair coeff sph/solid: unexpected argument {} after 'file <file> "
-                 "<material>'", arg[5]);
+      error->all(FLERR,
+                 "Pair coeff sph/solid: unexpected argument {} after 'file <file> "
+                 "<material>'",
+                 arg[5]);
     read_material_file(arg[3], arg[4], m, strength, energy);
   } else {
     if (narg < 5)
       error->all(FLERR,
                  "Pair coeff sph/solid: expected 'pair_coeff I I E nu rho0 [sigma_t [G_f]]', "
-                 "got {} arguments", narg);
+                 "got {} arguments",
+                 narg);
     if (narg > 7)
-      error->all(FLERR, "Pair coeff sph/solid: unexpected argument {} after "
-                 "'E nu rho0 sigma_t G_f'", arg[7]);
+      error->all(FLERR,
+                 "Pair coeff sph/solid: unexpected argument {} after "
+                 "'E nu rho0 sigma_t G_f'",
+                 arg[7]);
     m.youngs_modulus = utils::numeric(FLERR, arg[2], false, lmp);
     m.poisson_ratio = utils::numeric(FLERR, arg[3], false, lmp);
     m.reference_density = utils::numeric(FLERR, arg[4], false, lmp);
@@ -360,8 +365,7 @@ void PairSPHSolid::coeff(int narg, char **arg)
 
 /* ---------------------------------------------------------------------- */
 
-void PairSPHSolid::set_material(int type, const ElasticMaterial &m, double strength,
-                                double energy)
+void PairSPHSolid::set_material(int type, const ElasticMaterial &m, double strength, double energy)
 {
   if (!(m.youngs_modulus > 0.0))
     error->all(FLERR, "Pair coeff sph/solid: Young's modulus {} must be > 0", m.youngs_modulus);
@@ -403,13 +407,14 @@ void PairSPHSolid::read_material_file(const char *file, const char *name, Elasti
           values[5] = 1.0;
         }
         if (words.has_next())
-          error->one(FLERR, "Pair coeff sph/solid: material {} in file {} has more than the "
-                     "five values E nu rho0 sigma_t G_f", name, file);
+          error->one(FLERR,
+                     "Pair coeff sph/solid: material {} in file {} has more than the "
+                     "five values E nu rho0 sigma_t G_f",
+                     name, file);
         found = 1;
         break;
       } catch (TokenizerException &e) {
-        error->one(FLERR, "Pair coeff sph/solid: bad line in material file {}: {}", file,
-                   e.what());
+        error->one(FLERR, "Pair coeff sph/solid: bad line in material file {}: {}", file, e.what());
       }
     }
   }
@@ -426,8 +431,10 @@ void PairSPHSolid::read_material_file(const char *file, const char *name, Elasti
     error->all(FLERR, "Pair coeff sph/solid: tensile strength {} of material {} must be > 0",
                strength, name);
   if (values[5] > 0.0 && !(energy > 0.0))
-    error->all(FLERR, "Pair coeff sph/solid: fracture energy {} of material {} in file {} "
-               "must be > 0", energy, name, file);
+    error->all(FLERR,
+               "Pair coeff sph/solid: fracture energy {} of material {} in file {} "
+               "must be > 0",
+               energy, name, file);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -474,12 +481,14 @@ void PairSPHSolid::init_style()
   }
   // a pair of two groups' particles takes one rule
   if (through_fixes > 0 && through_fixes < cutting_fixes)
-    error->all(FLERR, "Pair sph/solid: the fix sph/damage commands that cut pairs must all "
+    error->all(FLERR,
+               "Pair sph/solid: the fix sph/damage commands that cut pairs must all "
                "give cut through, or none");
   through_own_cut = through_fixes > 0 ? 1.0 : 0.0;
   if (crack_flag && !crack_field) nmax = 0;    // regrow with the crack arrays
   if (hourglass_on() && !correction_flag)
-    error->all(FLERR, "Pair style sph/solid: hourglass needs gradient_correction yes, which "
+    error->all(FLERR,
+               "Pair style sph/solid: hourglass needs gradient_correction yes, which "
                "makes the displacement gradient exact for a linear field");
   const int width = hourglass_on() ? NFIRST_PASS_HOURGLASS : NFIRST_PASS;
   if (width != first_pass_width || (hourglass_on() && !displacement)) nmax = 0;    // regrow
@@ -514,11 +523,15 @@ void PairSPHSolid::check_atoms()
   tagint bad[3] = {bad_mass, bad_density, bad_type}, all_bad[3];
   MPI_Allreduce(bad, all_bad, 3, MPI_LMP_TAGINT, MPI_MIN, world);
   if (all_bad[0] != MAXTAGINT)
-    error->all(FLERR, "Pair style sph/solid: atom {} has no positive mass; set it with "
-               "'set ... mass'", all_bad[0]);
+    error->all(FLERR,
+               "Pair style sph/solid: atom {} has no positive mass; set it with "
+               "'set ... mass'",
+               all_bad[0]);
   if (all_bad[1] != MAXTAGINT)
-    error->all(FLERR, "Pair style sph/solid: atom {} has no positive density; set it with "
-               "'set ... sph/rho'", all_bad[1]);
+    error->all(FLERR,
+               "Pair style sph/solid: atom {} has no positive density; set it with "
+               "'set ... sph/rho'",
+               all_bad[1]);
   if (all_bad[2] != MAXTAGINT)
     error->all(FLERR, "Pair style sph/solid: atom {} has a type without pair_coeff material",
                all_bad[2]);
@@ -531,9 +544,11 @@ void PairSPHSolid::check_atoms()
     const double particle_size = std::pow(volume / static_cast<double>(atom->natoms), 1.0 / dim);
     if (!(spacing <= SPACING_TOLERANCE * particle_size &&
           particle_size <= SPACING_TOLERANCE * spacing))
-      error->all(FLERR, "Pair style sph/solid: particle spacing dp = {:.6g} disagrees with the "
+      error->all(FLERR,
+                 "Pair style sph/solid: particle spacing dp = {:.6g} disagrees with the "
                  "particles' size (m/rho)^(1/{}) = {:.6g}; dp must be the spacing the masses "
-                 "were set for", spacing, dim, particle_size);
+                 "were set for",
+                 spacing, dim, particle_size);
   }
 }
 
@@ -638,7 +653,8 @@ void PairSPHSolid::wall_velocity_difference(int a, const FixSPHWall *wall, doubl
 
 void PairSPHSolid::update_wall_pairs()
 {
-  const std::array<bigint, 2> build = {list_epoch, walls.empty() ? -1 : walls[0]->neighbor_builds()};
+  const std::array<bigint, 2> build = {list_epoch,
+                                       walls.empty() ? -1 : walls[0]->neighbor_builds()};
   if (wall_pairs_build == build) return;
   wall_pairs_build = build;
   wall_group_atom.clear();
@@ -674,8 +690,10 @@ void PairSPHSolid::update_wall_pairs()
       for (int jj = 0; jj < numneigh[i]; jj++) {
         int real, virt;
         if (!partner_of(i, jlist[jj] & NEIGHMASK, real, virt)) continue;
-        if (pass == 0) wall_count[real + 1]++;
-        else wall_partners[wall_count[real]++] = virt;
+        if (pass == 0)
+          wall_count[real + 1]++;
+        else
+          wall_partners[wall_count[real]++] = virt;
       }
     }
     if (pass == 0) {
@@ -881,8 +899,10 @@ void PairSPHSolid::update_crack_cuts(int from, int to)
       continue;
     }
     double largest = 0.0, smallest;
-    if (planar) principal_in_plane(stress[i], largest, smallest);
-    else largest = largest_principal(stress[i]);
+    if (planar)
+      principal_in_plane(stress[i], largest, smallest);
+    else
+      largest = largest_principal(stress[i]);
     crack_cut[i] = crack_band_cut(damage[i], largest, owner->strength_of(i));
   }
 }
@@ -986,7 +1006,6 @@ int PairSPHSolid::crack_field_current() const
       neighbor->lastcall < update->ntimestep;
 }
 
-
 void PairSPHSolid::correction_loops()
 {
   correct_gradients(0, atom->nlocal);
@@ -1054,18 +1073,22 @@ void PairSPHSolid::clear_first_pass(int from, int to, double **rows, double *drh
 
 void PairSPHSolid::run_gradient_pass(const int *atoms, int natoms, double **rows, double *drho)
 {
-  const int key = (domain->dimension == 3) << 2 | (force->newton_pair != 0) << 1 |
-      (correction_flag != 0);
+  const int key =
+      (domain->dimension == 3) << 2 | (force->newton_pair != 0) << 1 | (correction_flag != 0);
   switch (key) {
-#define SPH_SOIL_GRADIENT_CASE(D, N, C) \
-  case (D == 3) << 2 | N << 1 | C: \
-    if (hourglass_on()) { \
-      if (crack_active) gradient_pass<D, N, C, 1, 1>(atoms, natoms, rows, drho); \
-      else gradient_pass<D, N, C, 0, 1>(atoms, natoms, rows, drho); \
-    } else { \
-      if (crack_active) gradient_pass<D, N, C, 1, 0>(atoms, natoms, rows, drho); \
-      else gradient_pass<D, N, C, 0, 0>(atoms, natoms, rows, drho); \
-    } \
+#define SPH_SOIL_GRADIENT_CASE(D, N, C)                          \
+  case (D == 3) << 2 | N << 1 | C:                               \
+    if (hourglass_on()) {                                        \
+      if (crack_active)                                          \
+        gradient_pass<D, N, C, 1, 1>(atoms, natoms, rows, drho); \
+      else                                                       \
+        gradient_pass<D, N, C, 0, 1>(atoms, natoms, rows, drho); \
+    } else {                                                     \
+      if (crack_active)                                          \
+        gradient_pass<D, N, C, 1, 0>(atoms, natoms, rows, drho); \
+      else                                                       \
+        gradient_pass<D, N, C, 0, 0>(atoms, natoms, rows, drho); \
+    }                                                            \
     break;
     SPH_SOIL_GRADIENT_CASE(2, 0, 0)
     SPH_SOIL_GRADIENT_CASE(2, 0, 1)
@@ -1251,8 +1274,10 @@ void PairSPHSolid::compute_force_terms(int from, int to)
     if (correction_flag)
       for (int k = 0; k < 6; k++) inverse[k] = terms[MOMENT + k];
     const double *moment = correction_flag ? inverse : nullptr;
-    if (planar) force_terms<2>(stress[i], damage[i], split, rho[i], moment, epsilon, terms);
-    else force_terms<3>(stress[i], damage[i], split, rho[i], moment, epsilon, terms);
+    if (planar)
+      force_terms<2>(stress[i], damage[i], split, rho[i], moment, epsilon, terms);
+    else
+      force_terms<3>(stress[i], damage[i], split, rho[i], moment, epsilon, terms);
   }
   if (crack_active) update_crack_cuts(from, to);
 }
@@ -1285,22 +1310,30 @@ void PairSPHSolid::run_force_pass(const int *atoms, int natoms, double **f, void
 {
   // per-pair tallies serve the virial only (the energy is per atom, tally_strain_energy())
   const int tally = vflag_either && !vflag_fdotr;
-  const int key = (domain->dimension == 3) << 4 | (force->newton_pair != 0) << 3 |
-      tally << 2 | (viscosity_flag != 0) << 1 | (artificial_stress_flag != 0);
+  const int key = (domain->dimension == 3) << 4 | (force->newton_pair != 0) << 3 | tally << 2 |
+      (viscosity_flag != 0) << 1 | (artificial_stress_flag != 0);
   switch (key) {
-#define SPH_SOIL_FORCE_CASE(D, N, T, V, S) \
-  case (D == 3) << 4 | N << 3 | T << 2 | V << 1 | S: \
-    if (hourglass_active) { \
-      if (crack_active) force_pass<D, N, T, V, S, 1, 1>(atoms, natoms, f, tally_context); \
-      else force_pass<D, N, T, V, S, 0, 1>(atoms, natoms, f, tally_context); \
-    } else { \
-      if (crack_active) force_pass<D, N, T, V, S, 1, 0>(atoms, natoms, f, tally_context); \
-      else force_pass<D, N, T, V, S, 0, 0>(atoms, natoms, f, tally_context); \
-    } \
+#define SPH_SOIL_FORCE_CASE(D, N, T, V, S)                                \
+  case (D == 3) << 4 | N << 3 | T << 2 | V << 1 | S:                      \
+    if (hourglass_active) {                                               \
+      if (crack_active)                                                   \
+        force_pass<D, N, T, V, S, 1, 1>(atoms, natoms, f, tally_context); \
+      else                                                                \
+        force_pass<D, N, T, V, S, 0, 1>(atoms, natoms, f, tally_context); \
+    } else {                                                              \
+      if (crack_active)                                                   \
+        force_pass<D, N, T, V, S, 1, 0>(atoms, natoms, f, tally_context); \
+      else                                                                \
+        force_pass<D, N, T, V, S, 0, 0>(atoms, natoms, f, tally_context); \
+    }                                                                     \
     break;
+    // clang-format off
 #define SPH_SOIL_FORCE_CASES(D, N, T) \
-  SPH_SOIL_FORCE_CASE(D, N, T, 0, 0) SPH_SOIL_FORCE_CASE(D, N, T, 0, 1) \
-  SPH_SOIL_FORCE_CASE(D, N, T, 1, 0) SPH_SOIL_FORCE_CASE(D, N, T, 1, 1)
+  SPH_SOIL_FORCE_CASE(D, N, T, 0, 0)  \
+  SPH_SOIL_FORCE_CASE(D, N, T, 0, 1)  \
+  SPH_SOIL_FORCE_CASE(D, N, T, 1, 0)  \
+  SPH_SOIL_FORCE_CASE(D, N, T, 1, 1)
+    // clang-format on
     SPH_SOIL_FORCE_CASES(2, 0, 0)
     SPH_SOIL_FORCE_CASES(2, 0, 1)
     SPH_SOIL_FORCE_CASES(2, 1, 0)
@@ -1319,9 +1352,8 @@ void PairSPHSolid::run_force_pass(const int *atoms, int natoms, double **f, void
    its thread's arrays
 ------------------------------------------------------------------------- */
 
-void PairSPHSolid::tally_pair(void * /*context*/, int i, int j, int nlocal, int newton,
-                              double fx, double fy, double fz, double delx, double dely,
-                              double delz)
+void PairSPHSolid::tally_pair(void * /*context*/, int i, int j, int nlocal, int newton, double fx,
+                              double fy, double fz, double delx, double dely, double delz)
 {
   ev_tally_xyz(i, j, nlocal, newton, 0.0, 0.0, fx, fy, fz, delx, dely, delz);
 }
@@ -1358,8 +1390,10 @@ double PairSPHSolid::strain_energy(int i) const
   const ElasticMaterial &m = materials[atom->type[i]];
   const double d = effective_stress_flag ? atom->damage[i] : 0.0;
   double carried[6];
-  if (domain->dimension == 2) degrade_tension<2>(atom->smd_stress[i], d, carried);
-  else degrade_tension<3>(atom->smd_stress[i], d, carried);
+  if (domain->dimension == 2)
+    degrade_tension<2>(atom->smd_stress[i], d, carried);
+  else
+    degrade_tension<3>(atom->smd_stress[i], d, carried);
   // per current volume: the stress is Cauchy's, whose power sigma:D is per current volume
   return atom->rmass[i] / atom->rho[i] *
       stress_work_density(carried, atom->smd_stress[i], m.bulk_modulus(), m.shear_modulus());
@@ -1497,8 +1531,10 @@ void PairSPHSolid::force_pass(const int *atoms, int natoms, double **f, void *ta
 
         const double r = sqrt(rsq);
         double w = 0.0, gw;
-        if (STABILISED) w_kernel.evaluate(r, w, gw);
-        else gw = w_kernel.gradient_over_r_fast(r);
+        if (STABILISED)
+          w_kernel.evaluate(r, w, gw);
+        else
+          gw = w_kernel.gradient_over_r_fast(r);
 
         double pi_ab = 0.0, fn = 0.0;
         if (VISCOUS) {
@@ -1530,8 +1566,8 @@ void PairSPHSolid::force_pass(const int *atoms, int natoms, double **f, void *ta
           const double cut_j = nb[PACK_CUT][k];
           double field_j[NCRACK_FIELD];
           unpack<NCRACK_FIELD>(nb, PACK_CRACK_FIELD, k, field_j);
-          const double crossing = crossing_cut(field_i, field_i[CRACK_LARGEST], field_j,
-                                               field_j[CRACK_LARGEST], to_j);
+          const double crossing =
+              crossing_cut(field_i, field_i[CRACK_LARGEST], field_j, field_j[CRACK_LARGEST], to_j);
           const double weight_i = pair_weight(through * cut_i, cut_j, crossing);
           const double weight_j = pair_weight(through * cut_j, cut_i, crossing);
           const double weight_stabilised = 1.0 - max3(cut_i, cut_j, crossing);
@@ -1541,12 +1577,11 @@ void PairSPHSolid::force_pass(const int *atoms, int natoms, double **f, void *ta
           // the opening of a crack is no hourglass mode: the control takes the
           // stabilisation's share, none across a crack
           const double viscous = HOURGLASS ? pi_ab - share_stabilised * hourglass_t : pi_ab;
-          momentum_pair_tensor<DIM, STABILISED, 1>(terms_i, terms_j, viscous, fn, share_i,
-                                                   share_j, share_stabilised, t);
+          momentum_pair_tensor<DIM, STABILISED, 1>(terms_i, terms_j, viscous, fn, share_i, share_j,
+                                                   share_stabilised, t);
         } else {
           const double viscous = HOURGLASS ? pi_ab - hourglass_t : pi_ab;
-          momentum_pair_tensor<DIM, STABILISED, 0>(terms_i, terms_j, viscous, fn, 1.0, 1.0, 1.0,
-                                                   t);
+          momentum_pair_tensor<DIM, STABILISED, 0>(terms_i, terms_j, viscous, fn, 1.0, 1.0, 1.0, t);
         }
         // force on i: m_i m_j T grad_i W_ij with grad_i W_ij = gw del
         const double scale = nb[PACK_MASSES][k] * gw;
@@ -1583,8 +1618,10 @@ void PairSPHSolid::force_pass(const int *atoms, int natoms, double **f, void *ta
 
 void PairSPHSolid::run_wall_forces(int from, int to, double **f, void *tally_context)
 {
-  if (vflag_either && !vflag_fdotr) wall_forces<1>(from, to, f, tally_context);
-  else wall_forces<0>(from, to, f, tally_context);
+  if (vflag_either && !vflag_fdotr)
+    wall_forces<1>(from, to, f, tally_context);
+  else
+    wall_forces<0>(from, to, f, tally_context);
 }
 
 template <int TALLY>
@@ -1682,8 +1719,7 @@ double PairSPHSolid::crossing_share(int i, int j) const
 
 /* ---------------------------------------------------------------------- */
 
-int PairSPHSolid::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
-                                    int * /*pbc*/)
+int PairSPHSolid::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
 {
   int m = 0;
   if (comm_stage == COMM_CRACKS) {
@@ -1848,8 +1884,7 @@ void PairSPHSolid::write_restart(FILE *fp)
     fwrite(&material_set[i], sizeof(int), 1, fp);
     if (material_set[i]) {
       const double values[5] = {materials[i].youngs_modulus, materials[i].poisson_ratio,
-                                materials[i].reference_density, strengths[i],
-                                fracture_energies[i]};
+                                materials[i].reference_density, strengths[i], fracture_energies[i]};
       fwrite(values, sizeof(double), 5, fp);
     }
   }

@@ -65,7 +65,7 @@ class PairSPHSolid : public Pair {
   bigint gradient_step() const { return last_gradient_step; }    // step of the last pass
 
   const SPHSoil::ElasticMaterial &material(int type) const { return materials[type]; }
-  double tensile_strength(int type) const { return strengths[type]; }    // 0 if not given
+  double tensile_strength(int type) const { return strengths[type]; }           // 0 if not given
   double fracture_energy(int type) const { return fracture_energies[type]; }    // 0 if not given
   bool continuity() const { return continuity_flag; }
   double smoothing_length() const { return kernel.smoothing_length(); }
@@ -84,28 +84,28 @@ class PairSPHSolid : public Pair {
 
  protected:
   // settings
-  double spacing;                  // initial particle spacing dp
+  double spacing;    // initial particle spacing dp
   double h_over_dx;
   int viscosity_flag;
-  double alpha, beta;              // Monaghan's artificial viscosity
-  double hourglass_alpha;          // stiffness of the hourglass control, in units of E; 0: off
+  double alpha, beta;        // Monaghan's artificial viscosity
+  double hourglass_alpha;    // stiffness of the hourglass control, in units of E; 0: off
   bool hourglass_on() const { return hourglass_alpha > 0.0; }
   int artificial_stress_flag;
-  double stress_epsilon;           // Gray's eps
-  int stress_exponent;             // Gray's n
+  double stress_epsilon;    // Gray's eps
+  int stress_exponent;      // Gray's n
   enum { GRAY, MEAN_FREE };
   int stress_form;
-  double stress_offset;            // lattice mean of f^n taken out of the pair factor
+  double stress_offset;    // lattice mean of f^n taken out of the pair factor
   int continuity_flag;
-  int correction_flag;             // kernel gradient correction (Bonet & Lok)
+  int correction_flag;    // kernel gradient correction (Bonet & Lok)
 
   // per type: materials[0] unused
   std::vector<SPHSoil::ElasticMaterial> materials;
   std::vector<double> strengths;
   std::vector<double> fracture_energies;
   std::vector<int> material_set;
-  double **mean_sound_speed;       // (c_i + c_j) / 2 for each type pair
-  double **hourglass_modulus;      // hourglass_alpha (E_i + E_j) / 2 for each type pair
+  double **mean_sound_speed;     // (c_i + c_j) / 2 for each type pair
+  double **hourglass_modulus;    // hourglass_alpha (E_i + E_j) / 2 for each type pair
 
   SPHSoil::CubicSplineKernel kernel;
   double cutoff;                   // kernel support 2h
@@ -114,25 +114,25 @@ class PairSPHSolid : public Pair {
 
   // per atom (local + ghost), grown with atom->nmax
   int nmax;
-  double **scratch;                // per-atom terms of the two passes, see the .cpp
-  int first_pass_width;            // NFIRST_PASS, or NFIRST_PASS_HOURGLASS
-  double **displacement;           // u = x - x0 (unwrapped), for the hourglass control
-  int hourglass_active;            // this force pass has the step's displacement gradients
-  double *volume;                  // m / rho
-  int moments_current;             // M^-1 holds the current positions
+  double **scratch;         // per-atom terms of the two passes, see the .cpp
+  int first_pass_width;     // NFIRST_PASS, or NFIRST_PASS_HOURGLASS
+  double **displacement;    // u = x - x0 (unwrapped), for the hourglass control
+  int hourglass_active;     // this force pass has the step's displacement gradients
+  double *volume;           // m / rho
+  int moments_current;      // M^-1 holds the current positions
   enum { SCRATCH_EMPTY, SCRATCH_FIRST_PASS, SCRATCH_FORCE_TERMS };
-  int scratch_holds;               // what the scratch rows hold now
+  int scratch_holds;    // what the scratch rows hold now
   bigint last_gradient_step;
 
   // cracks that cut pairs (sph_crack.h), asked for by fix sph/damage
-  int crack_flag;                  // cut pairs by damage
-  double through_own_cut;          // 1 under cut through: a cracked particle sees past its cut
-  int crack_active;                // some particle is damaged: the pair damages are on
-  int effective_stress_flag;       // atoms carry their effective stress less d <.>+
-  double *crack_cut;               // how much of its pairs a crack through the atom takes
-  double **crack_field;            // gradient of the cut (3) and largest neighbouring cut
-  double *crack_zone;              // > 0 where a pair of the atom can be cut
-  bigint crack_field_step;         // step of the force pass that last computed the field
+  int crack_flag;               // cut pairs by damage
+  double through_own_cut;       // 1 under cut through: a cracked particle sees past its cut
+  int crack_active;             // some particle is damaged: the pair damages are on
+  int effective_stress_flag;    // atoms carry their effective stress less d <.>+
+  double *crack_cut;            // how much of its pairs a crack through the atom takes
+  double **crack_field;         // gradient of the cut (3) and largest neighbouring cut
+  double *crack_zone;           // > 0 where a pair of the atom can be cut
+  bigint crack_field_step;      // step of the force pass that last computed the field
   std::vector<class FixSPHDamage *> damage_fixes;    // they own each atom's strength
   enum { COMM_TERMS, COMM_FIRST_PASS, COMM_CRACKS, COMM_CUTS, COMM_DISPLACEMENT };
   int comm_stage;

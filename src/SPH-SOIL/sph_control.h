@@ -22,9 +22,12 @@ namespace SPHSoil {
 
   inline bool control_law_named(const char *name, ControlLaw &law)
   {
-    if (std::strcmp(name, "hold") == 0) law = ControlLaw::HOLD;
-    else if (std::strcmp(name, "scale") == 0) law = ControlLaw::SCALE;
-    else return false;
+    if (std::strcmp(name, "hold") == 0)
+      law = ControlLaw::HOLD;
+    else if (std::strcmp(name, "scale") == 0)
+      law = ControlLaw::SCALE;
+    else
+      return false;
     return true;
   }
 

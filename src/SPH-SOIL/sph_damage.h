@@ -169,7 +169,8 @@ namespace SPHSoil {
       if (softening == SofteningLaw::LINEAR) {
         if (kappa >= scale) return energy_density;
         work = 0.5 * peak * kappa0 +
-            peak / (scale - kappa0) * (scale * (kappa - kappa0) - 0.5 * (kappa * kappa - kappa0 * kappa0));
+            peak / (scale - kappa0) *
+                (scale * (kappa - kappa0) - 0.5 * (kappa * kappa - kappa0 * kappa0));
       } else {
         work = 0.5 * peak * kappa0 + peak * scale * (1.0 - std::exp(-(kappa - kappa0) / scale));
       }
@@ -222,8 +223,7 @@ namespace SPHSoil {
   // softening curve never passes, so a particle that cracks slowly carries the strength
   // until its damage has caught up, and a torn particle is not loaded far past it.  A
   // particle that unloads keeps the damage it reached, which stays the history.
-  inline double rate_bounded(double damage, double target, double max_increment,
-                             double at_strength)
+  inline double rate_bounded(double damage, double target, double max_increment, double at_strength)
   {
     const double grown = target - damage > max_increment ? damage + max_increment : target;
     return grown > at_strength ? grown : at_strength;
@@ -254,8 +254,8 @@ namespace SPHSoil {
   // (HUGE_VAL: the crack band alone).  The Gershgorin bound skips every particle whose
   // stress cannot exceed the strength.
   template <int DIM>
-  inline SofteningStep soften_step(const CrackBand &band, const double effective[6],
-                                   double damage, double max_increment)
+  inline SofteningStep soften_step(const CrackBand &band, const double effective[6], double damage,
+                                   double max_increment)
   {
     if (DIM == 3 && max_eigenvalue_bound(effective) <= band.strength()) return {damage, damage};
     const double largest = largest_opening_stress<DIM>(effective);
@@ -263,11 +263,13 @@ namespace SPHSoil {
     const double d = band.damage(largest / band.youngs_modulus());
     const double target = d > damage ? d : damage;
     if (!still_cracking(target, damage, max_increment)) return {target, target};
-    return {target, rate_bounded(damage, target, max_increment,
-                                 damage_at_strength(largest, band.strength()))};
+    return {
+        target,
+        rate_bounded(damage, target, max_increment, damage_at_strength(largest, band.strength()))};
   }
 
-  template <int DIM> inline double soften(const CrackBand &band, const double effective[6], double damage)
+  template <int DIM>
+  inline double soften(const CrackBand &band, const double effective[6], double damage)
   {
     return soften_step<DIM>(band, effective, damage, HUGE_VAL).damage;
   }

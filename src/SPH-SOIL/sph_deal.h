@@ -24,10 +24,9 @@ namespace SPHSoil {
   // compute) and one for itself (its sums, its row); kind[ii] is 0 or 1.
   // An atom whose work begins in the t-th of nthreads equal shares of its kind's work goes
   // to thread t.  thread and next are working space.
-  inline void deal_by_kind(int n, const int *ilist, const int *pairs,
-                           const unsigned char *kind, int nthreads, std::vector<int> &thread,
-                           std::vector<int> &next, std::vector<int> &first,
-                           std::vector<int> &atoms)
+  inline void deal_by_kind(int n, const int *ilist, const int *pairs, const unsigned char *kind,
+                           int nthreads, std::vector<int> &thread, std::vector<int> &next,
+                           std::vector<int> &first, std::vector<int> &atoms)
   {
     int64_t total[2] = {0, 0}, done[2] = {0, 0};
     for (int ii = 0; ii < n; ii++) total[kind[ii]] += pairs[ilist[ii]] + 1;

@@ -60,7 +60,8 @@ namespace SPHSoil {
     double s[3][3], qs[3][3];
     to_matrix(sigma, s);
     for (int i = 0; i < 3; i++)
-      for (int j = 0; j < 3; j++) qs[i][j] = Q[i][0] * s[0][j] + Q[i][1] * s[1][j] + Q[i][2] * s[2][j];
+      for (int j = 0; j < 3; j++)
+        qs[i][j] = Q[i][0] * s[0][j] + Q[i][1] * s[1][j] + Q[i][2] * s[2][j];
     constexpr int row[6] = {0, 1, 2, 0, 0, 1};
     constexpr int col[6] = {0, 1, 2, 1, 2, 2};
     double rotated[6];
@@ -72,12 +73,10 @@ namespace SPHSoil {
     const double tr = L[0][0] + L[1][1] + L[2][2];
     const double volumetric = (bulk - 2.0 / 3.0 * shear) * tr * dt;
     const double two_g_dt = 2.0 * shear * dt;
-    const double strain_increment[6] = {two_g_dt * L[0][0] + volumetric,
-                                        two_g_dt * L[1][1] + volumetric,
-                                        two_g_dt * L[2][2] + volumetric,
-                                        shear * dt * (L[0][1] + L[1][0]),
-                                        shear * dt * (L[0][2] + L[2][0]),
-                                        shear * dt * (L[1][2] + L[2][1])};
+    const double strain_increment[6] = {
+        two_g_dt * L[0][0] + volumetric,  two_g_dt * L[1][1] + volumetric,
+        two_g_dt * L[2][2] + volumetric,  shear * dt * (L[0][1] + L[1][0]),
+        shear * dt * (L[0][2] + L[2][0]), shear * dt * (L[1][2] + L[2][1])};
     for (int c = 0; c < 6; c++)
       sigma[c] += intact_fraction * (rotated[c] - sigma[c] + strain_increment[c]);
   }
@@ -88,8 +87,8 @@ namespace SPHSoil {
   // energy it gives back unloading at its present damage: (1 - d) E eps^2 / 2 in uniaxial
   // tension, where the energy of the carried stress alone, (1 - d)^2 E eps^2 / 2, misses a
   // share d.
-  inline double stress_work_density(const double sigma[6], const double strain_of[6],
-                                    double bulk, double shear)
+  inline double stress_work_density(const double sigma[6], const double strain_of[6], double bulk,
+                                    double shear)
   {
     const double pa = trace(sigma) / 3.0, pb = trace(strain_of) / 3.0;
     double dev = 0.0;
@@ -112,9 +111,12 @@ namespace SPHSoil {
   // the rule an input names ('paper' or 'eigenstrain'); false for any other name
   inline bool shrinkage_rule_named(const char *name, ShrinkageRule &rule)
   {
-    if (std::strcmp(name, "paper") == 0) rule = ShrinkageRule::PAPER;
-    else if (std::strcmp(name, "eigenstrain") == 0) rule = ShrinkageRule::EIGENSTRAIN;
-    else return false;
+    if (std::strcmp(name, "paper") == 0)
+      rule = ShrinkageRule::PAPER;
+    else if (std::strcmp(name, "eigenstrain") == 0)
+      rule = ShrinkageRule::EIGENSTRAIN;
+    else
+      return false;
     return true;
   }
 

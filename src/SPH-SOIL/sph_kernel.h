@@ -24,8 +24,10 @@ namespace SPHSoil {
     {
       using MathConst::MY_PI;
       double sigma = 1.0 / MY_PI;
-      if (dimension == 1) sigma = 2.0 / 3.0;
-      else if (dimension == 2) sigma = 10.0 / (7.0 * MY_PI);
+      if (dimension == 1)
+        sigma = 2.0 / 3.0;
+      else if (dimension == 2)
+        sigma = 10.0 / (7.0 * MY_PI);
       norm = sigma * MathSpecial::powint(inv_h, dimension);
       grad_norm = norm * inv_h * inv_h;
     }

@@ -44,9 +44,9 @@ namespace SPHSoil {
 
   // c_ab of the pair (>= 0, symmetric): grad_over_r is dW/dr / r at r_ab, r_sq = r_ab^2 and
   // eta_sq = LAPLACIAN_ETA_SQ h^2
-  inline double diffusion_coefficient(double volume_a, double volume_b, double rho_a,
-                                      double rho_b, double diffusivity_ab, double grad_over_r,
-                                      double r_sq, double eta_sq)
+  inline double diffusion_coefficient(double volume_a, double volume_b, double rho_a, double rho_b,
+                                      double diffusivity_ab, double grad_over_r, double r_sq,
+                                      double eta_sq)
   {
     return -volume_a * volume_b * (rho_a + rho_b) * diffusivity_ab * grad_over_r * r_sq /
         (r_sq + eta_sq);
@@ -57,8 +57,7 @@ namespace SPHSoil {
   // truncated lattice sum).  The factor that makes it exact there, taken from the kernel:
   // dim / (- sum_b V_b F_ab r_ab^2), F_ab = (dW/dr / r) r^2 / (r^2 + eta^2).  A constant
   // factor keeps every pair symmetric, so conservation is untouched.
-  inline double laplacian_lattice_factor(const CubicSplineKernel &kernel, double dx,
-                                         int dimension)
+  inline double laplacian_lattice_factor(const CubicSplineKernel &kernel, double dx, int dimension)
   {
     const double support = kernel.support();
     const double eta_sq = LAPLACIAN_ETA_SQ * kernel.smoothing_length() * kernel.smoothing_length();

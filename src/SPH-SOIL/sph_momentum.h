@@ -45,12 +45,12 @@ namespace SPHSoil {
       for (int c = 0; c < 6; c++) carried[c] -= damage * tensile[c];
 
     const double inv_rho_sq = 1.0 / (rho * rho);
-    const double scaled[9] = {carried[XX] * inv_rho_sq, carried[XY] * inv_rho_sq,
-                              carried[XZ] * inv_rho_sq, carried[XY] * inv_rho_sq,
-                              carried[YY] * inv_rho_sq, carried[YZ] * inv_rho_sq,
-                              carried[XZ] * inv_rho_sq, carried[YZ] * inv_rho_sq,
-                              carried[ZZ] * inv_rho_sq};
-    if (inverse_moment) multiply_symmetric_right(scaled, inverse_moment, terms + PTERM);
+    const double scaled[9] = {
+        carried[XX] * inv_rho_sq, carried[XY] * inv_rho_sq, carried[XZ] * inv_rho_sq,
+        carried[XY] * inv_rho_sq, carried[YY] * inv_rho_sq, carried[YZ] * inv_rho_sq,
+        carried[XZ] * inv_rho_sq, carried[YZ] * inv_rho_sq, carried[ZZ] * inv_rho_sq};
+    if (inverse_moment)
+      multiply_symmetric_right(scaled, inverse_moment, terms + PTERM);
     else
       for (int k = 0; k < 9; k++) terms[PTERM + k] = scaled[k];
 
@@ -98,8 +98,8 @@ namespace SPHSoil {
   //   A = sum_b m_b g_ab,  B = sum_b m_b Pi_ab g_ab,  C = sum_b m_b f_ab g_ab,
   // with g_ab = grad_a W_ab: three sums per particle in place of a tensor per pair.  T0 and
   // T0 + TR are those of momentum_pair_tensor, so the physics stays written once there.
-  inline void mirrored_pair_sum(const double *terms, const double sum_a[3],
-                                const double sum_b[3], const double sum_c[3], double out[3])
+  inline void mirrored_pair_sum(const double *terms, const double sum_a[3], const double sum_b[3],
+                                const double sum_c[3], double out[3])
   {
     double t0[3][3], t0_plus_tr[3][3];
     momentum_pair_tensor<3, 0, 0>(terms, terms, 0.0, 0.0, 1.0, 1.0, 1.0, t0);
@@ -108,8 +108,8 @@ namespace SPHSoil {
     const double rest[3] = {sum_a[0] - sum_c[0], sum_a[1] - sum_c[1], sum_a[2] - sum_c[2]};
     for (int p = 0; p < 3; p++)
       out[p] = t0[p][0] * rest[0] + t0[p][1] * rest[1] + t0[p][2] * rest[2] +
-          t0_plus_tr[p][0] * sum_c[0] + t0_plus_tr[p][1] * sum_c[1] +
-          t0_plus_tr[p][2] * sum_c[2] - sum_b[p];
+          t0_plus_tr[p][0] * sum_c[0] + t0_plus_tr[p][1] * sum_c[1] + t0_plus_tr[p][2] * sum_c[2] -
+          sum_b[p];
   }
 
 }    // namespace SPHSoil

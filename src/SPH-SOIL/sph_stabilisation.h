@@ -65,7 +65,7 @@ namespace SPHSoil {
 
   // Gray's R of a stress whose tensile (positive) part is given: -eps / rho_a^2 times it
   inline void artificial_stress_of_tensile(const double tensile[6], double inv_rho_sq,
-                                          double epsilon, double R[6])
+                                           double epsilon, double R[6])
   {
     const double scale = -epsilon * inv_rho_sq;
     for (int c = 0; c < 6; c++) R[c] = scale * tensile[c];

@@ -28,7 +28,10 @@ namespace SPHSoil {
     m[1][2] = m[2][1] = s[YZ];
   }
 
-  inline double trace(const double s[6]) { return s[XX] + s[YY] + s[ZZ]; }
+  inline double trace(const double s[6])
+  {
+    return s[XX] + s[YY] + s[ZZ];
+  }
 
   // Gershgorin bound: no eigenvalue of s exceeds the value returned.  Lets callers skip a
   // decomposition when the stress cannot hold a principal value above a threshold.
@@ -117,7 +120,8 @@ namespace SPHSoil {
     const double mean = trace(s) / 3.0;
     const double b[6] = {s[XX] - mean, s[YY] - mean, s[ZZ] - mean, s[XY], s[XZ], s[YZ]};
     const double p2 = (b[XX] * b[XX] + b[YY] * b[YY] + b[ZZ] * b[ZZ] +
-                       2.0 * (b[XY] * b[XY] + b[XZ] * b[XZ] + b[YZ] * b[YZ])) / 6.0;
+                       2.0 * (b[XY] * b[XY] + b[XZ] * b[XZ] + b[YZ] * b[YZ])) /
+        6.0;
     if (!(p2 > 0.0)) return mean;
     const double p = std::sqrt(p2);
     const double det = b[XX] * (b[YY] * b[ZZ] - b[YZ] * b[YZ]) -
@@ -177,7 +181,8 @@ namespace SPHSoil {
     const double mean = trace(s) / 3.0;
     const double b[6] = {s[XX] - mean, s[YY] - mean, s[ZZ] - mean, s[XY], s[XZ], s[YZ]};
     const double p2 = (b[XX] * b[XX] + b[YY] * b[YY] + b[ZZ] * b[ZZ] +
-                       2.0 * (b[XY] * b[XY] + b[XZ] * b[XZ] + b[YZ] * b[YZ])) / 6.0;
+                       2.0 * (b[XY] * b[XY] + b[XZ] * b[XZ] + b[YZ] * b[YZ])) /
+        6.0;
     const double p = std::sqrt(p2);    // > 0: a multiple of I is settled by the bounds
     const double det = b[XX] * (b[YY] * b[ZZ] - b[YZ] * b[YZ]) -
         b[XY] * (b[XY] * b[ZZ] - b[YZ] * b[XZ]) + b[XZ] * (b[XY] * b[YZ] - b[YY] * b[XZ]);

@@ -85,13 +85,16 @@ void FixSPHSolidOMP::advance_loop(int &bad_density, int &bad_stress)
 
 void FixSPHSolidOMP::damage_loop(FixSPHDamage *damage)
 {
-  on_thread_shares(comm->nthreads, atom->nlocal,
-                   [&](int from, int to) { damage->update(from, to, groupbit); });
+  on_thread_shares(comm->nthreads, atom->nlocal, [&](int from, int to) {
+    damage->update(from, to, groupbit);
+  });
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixSPHSolidOMP::kick_loop()
 {
-  on_thread_shares(comm->nthreads, atom->nlocal, [&](int from, int to) { kick_atoms(from, to); });
+  on_thread_shares(comm->nthreads, atom->nlocal, [&](int from, int to) {
+    kick_atoms(from, to);
+  });
 }

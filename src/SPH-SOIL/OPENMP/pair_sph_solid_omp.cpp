@@ -39,7 +39,8 @@ int this_thread()
 /* ---------------------------------------------------------------------- */
 
 PairSPHSolidOMP::PairSPHSolidOMP(LAMMPS *lmp) :
-    PairSPHSolid(lmp), ThrOMP(lmp, THR_PAIR), thread_nmax(0), thread_width(0), deal_build({-1, -1, -1})
+    PairSPHSolid(lmp), ThrOMP(lmp, THR_PAIR), thread_nmax(0), thread_width(0),
+    deal_build({-1, -1, -1})
 {
   suffix_flag |= Suffix::OMP;
   respa_enable = 0;
@@ -117,8 +118,8 @@ void PairSPHSolidOMP::deal_list_to_threads(int nthreads)
     loop_pairs[i] = soil_pairs;
     atom_kind[ii] = on_wall ? 1 : 0;
   }
-  SPHSoil::deal_by_kind(inum, ilist, loop_pairs.data(), atom_kind.data(), nthreads,
-                        atom_thread, thread_next, thread_first, thread_atoms);
+  SPHSoil::deal_by_kind(inum, ilist, loop_pairs.data(), atom_kind.data(), nthreads, atom_thread,
+                        thread_next, thread_first, thread_atoms);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -276,8 +277,8 @@ void PairSPHSolidOMP::tally_pair(void *context, int i, int j, int nlocal, int ne
 
 /* ---------------------------------------------------------------------- */
 
-void PairSPHSolidOMP::tally_one(void *context, int i, double fx, double fy, double fz,
-                                double delx, double dely, double delz)
+void PairSPHSolidOMP::tally_one(void *context, int i, double fx, double fy, double fz, double delx,
+                                double dely, double delz)
 {
   ev_tally_xyz_full_thr(this, i, 0.0, 0.0, fx, fy, fz, delx, dely, delz,
                         static_cast<ThrData *>(context));
