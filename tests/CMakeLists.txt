@@ -29,6 +29,10 @@ foreach(test_file ${SPH_SOIL_INTEGRATION_TESTS})
     TIMEOUT 1800)
 endforeach()
 
+# LAMMPS's coding conventions: the package's C++ sources as LAMMPS's clang-format
+# configuration writes them (tools/format.sh formats them)
+add_test(NAME conventions.format COMMAND bash ${SPH_SOIL_DIR}/tools/format.sh --check)
+
 # LAMMPS's own YAML-driven test harness for pair styles (unittest/force-styles of the LAMMPS
 # tree), built here against Debian's libyaml and GoogleTest, with the package's YAML tests
 # and input files in tests/harness.

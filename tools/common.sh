@@ -6,12 +6,13 @@ sph_soil_build=${SPH_SOIL_BUILD:-$sph_soil_root/build}
 sph_soil_jobs=${SPH_SOIL_JOBS:-$(nproc)}
 
 # Debian 12 packages for building LAMMPS with the package, running it under MPI, the tests
-# (GoogleTest, pytest, NumPy, SciPy) and the plots (matplotlib).
+# (GoogleTest, pytest, NumPy, SciPy, clang-format for the sources' format) and the plots
+# (matplotlib).
 sph_soil_packages=(
   build-essential cmake ccache dpkg-dev xz-utils
   libopenmpi-dev openmpi-bin libeigen3-dev
   libpng-dev libjpeg-dev zlib1g-dev
-  libgtest-dev libgmock-dev googletest libyaml-dev pkg-config
+  libgtest-dev libgmock-dev googletest libyaml-dev pkg-config clang-format
   python3 python3-dev python3-numpy python3-scipy python3-pytest python3-matplotlib
 )
 
