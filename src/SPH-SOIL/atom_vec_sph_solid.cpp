@@ -8,11 +8,13 @@
 #include "atom.h"
 #include "domain.h"
 #include "fix.h"
+#include "fix_sph_damage.h"
 #include "modify.h"
 #include "sph_damage.h"
 
 #include <cfloat>
 #include <cmath>
+#include <vector>
 
 using namespace LAMMPS_NS;
 
@@ -174,6 +176,13 @@ void AtomVecSPHSolid::pack_property_atom(int index, double *buf, int nvalues, in
   const int nlocal = atom->nlocal;
   const bool split = stress_is_effective();
   const bool planar = domain->dimension == 2;
+  // under split fixed the fix's frames give the stress its atoms carry
+  std::vector<const FixSPHDamage *> fixed_cracks;
+  if (index >= STRESS_FIRST && index <= STRESS_LAST)
+    for (auto &fix : modify->get_fix_by_style("^sph/damage")) {
+      auto damage_fix = dynamic_cast<const FixSPHDamage *>(fix);
+      if (damage_fix && damage_fix->has_fixed_cracks()) fixed_cracks.push_back(damage_fix);
+    }
 
   for (int i = 0, n = 0; i < nlocal; i++, n += nvalues) {
     if (!(mask[i] & groupbit)) {
@@ -188,8 +197,13 @@ void AtomVecSPHSolid::pack_property_atom(int index, double *buf, int nvalues, in
       buf[n] = damage[i];
     else if (index <= STRESS_LAST) {
       double carried[6];
+      const FixSPHDamage *owner = nullptr;
+      for (const auto damage_fix : fixed_cracks)
+        if (!owner && (mask[i] & damage_fix->groupbit)) owner = damage_fix;
       const double d = split ? damage[i] : 0.0;
-      if (planar)
+      if (owner)
+        owner->carried_stress(i, carried);
+      else if (planar)
         SPHSoil::degrade_tension<2>(stress[i], d, carried);
       else
         SPHSoil::degrade_tension<3>(stress[i], d, carried);

@@ -24,12 +24,14 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
 #include "neigh_request.h"
 #include "neighbor.h"
 #include "pair_sph_solid.h"
 #include "sph_elastic.h"
+#include "sph_fixed_crack.h"
 #include "sph_input.h"
 #include "update.h"
 
@@ -59,16 +61,16 @@ enum { DAMAGED = 0, DAMAGED_FRACTION, CRACKED, DISSIPATED, CRACKING, NVALUES };
    fix ID group sph/damage [model softening|brittle] [law linear|exponential]
        [strength types sigma_t] [strength_field d_name] [energy types G_f]
        [energy_field d_name] [band factor] [cut yes|no] [residual keep|release]
-       [nonlocal R] [speed v]
+       [nonlocal R] [speed v] [split rotating|fixed beta]
 ------------------------------------------------------------------------- */
 
 FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), model(Model::SOFTENING), law(SofteningLaw::LINEAR),
     band_factor(DEFAULT_BAND_FACTOR), cut_pairs(-1), see_through_own_cut(false),
-    effective_stress(0), keep_residual(false), band_width(0.0), strength_field(nullptr),
-    strength_index(-1), energy_field(nullptr), energy_index(-1), released(0.0), onset_radius(0.0),
-    crack_speed(0.0), softened_bits(0), cracking_here(0), cracking_step(-1), list(nullptr),
-    pair(nullptr)
+    effective_stress(0), keep_residual(false), shear_retention(0.0), crack_frame(nullptr),
+    band_width(0.0), strength_field(nullptr), strength_index(-1), energy_field(nullptr),
+    energy_index(-1), released(0.0), onset_radius(0.0), crack_speed(0.0), softened_bits(0),
+    cracking_here(0), cracking_step(-1), list(nullptr), pair(nullptr)
 {
   if (!atom->style_match("sph/solid"))
     error->all(FLERR, "Fix sph/damage requires atom_style sph/solid");
@@ -76,6 +78,7 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
   energy_overrides.assign(atom->ntypes + 1, 0.0);
 
   int residual_given = 0;
+  bool fixed_split = false;
   const char *softening_keyword = nullptr;    // a keyword only the crack band reads
   int iarg = 3;
   while (iarg < narg) {
@@ -151,6 +154,25 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "Fix sph/damage: speed {} must be a crack speed >= 0 (0: no bound)",
                    arg[iarg + 1]);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "split") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage split", error);
+      softening_keyword = "split";
+      if (strcmp(arg[iarg + 1], "rotating") == 0) {
+        fixed_split = false;
+        iarg += 2;
+      } else if (strcmp(arg[iarg + 1], "fixed") == 0) {
+        if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage split fixed", error);
+        fixed_split = true;
+        shear_retention = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+        if (!(shear_retention >= 0.0 && shear_retention <= 1.0))
+          error->all(FLERR,
+                     "Fix sph/damage: split fixed retention {} must lie in [0, 1] (the share "
+                     "of shear an open crack keeps)",
+                     arg[iarg + 2]);
+        iarg += 3;
+      } else {
+        error->all(FLERR, "Fix sph/damage: split {} must be 'rotating' or 'fixed'", arg[iarg + 1]);
+      }
     } else if (strcmp(arg[iarg], "residual") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage residual", error);
       if (strcmp(arg[iarg + 1], "keep") == 0)
@@ -172,7 +194,7 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
   if (model == Model::BRITTLE && softening_keyword)
     error->all(FLERR,
                "Fix sph/damage: '{}' belongs to model softening (the paper's rule has "
-               "no softening law, fracture energy or band)",
+               "no softening law, fracture energy, band or split)",
                softening_keyword);
   if (model == Model::SOFTENING && residual_given)
     error->all(FLERR,
@@ -205,12 +227,30 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
   extlist = new int[NVALUES]{1, 0, 1, 1, 1};
   restart_global = 1;    // the energy the paper's rule has taken away
   comm_forward = NFORWARD;
+
+  if (fixed_split) {
+    // the frames are per-atom state: they grow, sort, migrate and restart with the atoms,
+    // and a dump reads them (f_ID[1..9])
+    FixSPHDamage::grow_arrays(atom->nmax);
+    atom->add_callback(Atom::GROW);
+    atom->add_callback(Atom::RESTART);
+    for (int i = 0; i < atom->nlocal; i++) FixSPHDamage::set_arrays(i);
+    restart_peratom = 1;
+    peratom_flag = 1;
+    size_peratom_cols = CRACK_FRAME_SIZE;
+    peratom_freq = 1;
+  }
 }
 
 /* ---------------------------------------------------------------------- */
 
 FixSPHDamage::~FixSPHDamage()
 {
+  if (crack_frame) {
+    atom->delete_callback(id, Atom::GROW);
+    atom->delete_callback(id, Atom::RESTART);
+    memory->destroy(crack_frame);
+  }
   delete[] extlist;
   delete[] strength_field;
   delete[] energy_field;
@@ -277,9 +317,30 @@ void FixSPHDamage::init()
   strength_index = strength_field ? find_positive_field("strength_field", strength_field) : -1;
   energy_index = energy_field ? find_positive_field("energy_field", energy_field) : -1;
   check_types_present();
+  if (crack_frame) check_frames();
   if (onset_radius > 0.0) init_nonlocal_onset();
   softened_bits = 0;
   cracking_step = -1;
+}
+
+/* ----------------------------------------------------------------------
+   split fixed: a damaged atom must have the frame its damage lies across
+   (a data file gives damage, not frames)
+------------------------------------------------------------------------- */
+
+void FixSPHDamage::check_frames()
+{
+  int bad = 0, any_bad = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((atom->mask[i] & groupbit) && atom->damage[i] > 0.0 && !frame_fixed(crack_frame[i]))
+      bad = 1;
+  MPI_Allreduce(&bad, &any_bad, 1, MPI_INT, MPI_MAX, world);
+  if (any_bad)
+    error->all(FLERR,
+               "Fix sph/damage {}: split fixed: an atom of the group is damaged but has no "
+               "crack frame (its damage came from a data file, which holds no frames; a "
+               "restart file holds them)",
+               id);
 }
 
 /* ----------------------------------------------------------------------
@@ -544,6 +605,10 @@ void FixSPHDamage::update(int from, int to, int integrated)
 {
   if (model == Model::BRITTLE)
     fail_atoms(from, to, integrated);
+  else if (crack_frame && domain->dimension == 2)
+    soften_fixed_crack_atoms<2>(from, to, integrated);
+  else if (crack_frame)
+    soften_fixed_crack_atoms<3>(from, to, integrated);
   else if (domain->dimension == 2)
     soften_atoms<2>(from, to, integrated);
   else
@@ -568,6 +633,37 @@ template <int DIM> void FixSPHDamage::soften_atoms(int from, int to, int integra
         : soften_step<DIM>(band_of(i), stress[i], damage[i], growth);
     damage[i] = step.damage;
     if (still_cracking(step.target, step.damage, growth)) cracking++;
+  }
+  if (cracking) {
+#if defined(_OPENMP)
+#pragma omp atomic
+#endif
+    cracking_here += cracking;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   split fixed: each plane of an atom's frame softens on its own normal
+   stress; the atom's damage is that of its most damaged plane
+------------------------------------------------------------------------- */
+
+template <int DIM> void FixSPHDamage::soften_fixed_crack_atoms(int from, int to, int integrated)
+{
+  double **stress = atom->smd_stress;
+  double *damage = atom->damage;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+  const double growth = max_increment();
+  const bool per_atom_band = strength_index >= 0 || energy_index >= 0;
+  int cracking = 0;
+  for (int i = from; i < to; i++) {
+    if (!(mask[i] & groupbit) || !(mask[i] & integrated)) continue;
+    if (!may_start(i)) continue;
+    const FixedCrackStep step = per_atom_band
+        ? soften_fixed_cracks<DIM>(band_of(i), stress[i], crack_frame[i], growth)
+        : soften_fixed_cracks<DIM>(bands[type[i]], stress[i], crack_frame[i], growth);
+    damage[i] = step.damage;
+    if (step.cracking) cracking++;
   }
   if (cracking) {
 #if defined(_OPENMP)
@@ -632,6 +728,14 @@ double FixSPHDamage::max_increment() const
 bool FixSPHDamage::lags(int i, const CrackBand &band) const
 {
   if (!(atom->mask[i] & softened_bits)) return false;
+  if (crack_frame) {
+    // a copy: the step's softening, not this question, advances the frame
+    double frame[CRACK_FRAME_SIZE];
+    for (int k = 0; k < CRACK_FRAME_SIZE; k++) frame[k] = crack_frame[i][k];
+    return domain->dimension == 2
+        ? soften_fixed_cracks<2>(band, atom->smd_stress[i], frame, max_increment()).cracking
+        : soften_fixed_cracks<3>(band, atom->smd_stress[i], frame, max_increment()).cracking;
+  }
   const double d = atom->damage[i];
   const double target = domain->dimension == 2 ? soften<2>(band, atom->smd_stress[i], d)
                                                : soften<3>(band, atom->smd_stress[i], d);
@@ -678,12 +782,50 @@ void FixSPHDamage::count(double *totals)
     // volume grows with the crack's opening, which its continuity equation sees
     const double reference_volume =
         atom->rmass[i] / pair->material(atom->type[i]).reference_density;
-    local[DISSIPATED] += reference_volume * band.dissipated(kappa);
+    local[DISSIPATED] += reference_volume * dissipated(i, band);
   }
   if (model == Model::BRITTLE) local[DISSIPATED] = released;
   MPI_Allreduce(local, all, NVALUES + 1, MPI_DOUBLE, MPI_SUM, world);
   for (int k = 0; k < NVALUES; k++) totals[k] = all[k];
   totals[DAMAGED_FRACTION] = all[NVALUES] > 0.0 ? all[DAMAGED] / all[NVALUES] : 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   energy per unit volume the crack band of local atom i has dissipated:
+   under split fixed the sum over the planes of its frame
+------------------------------------------------------------------------- */
+
+double FixSPHDamage::dissipated(int i, const CrackBand &band) const
+{
+  if (!crack_frame) return band.dissipated(band.history(atom->damage[i]));
+  double sum = 0.0;
+  for (int k = 0; k < 3; k++) {
+    const double d = crack_frame[i][PLANE_DAMAGE + k];
+    if (d > 0.0) sum += band.dissipated(band.history(d));
+  }
+  return sum;
+}
+
+/* ----------------------------------------------------------------------
+   the stress local atom i of the group carries
+------------------------------------------------------------------------- */
+
+void FixSPHDamage::carried_stress(int i, double out[6]) const
+{
+  const double *stress = atom->smd_stress[i];
+  const bool planar = domain->dimension == 2;
+  if (crack_frame) {
+    if (planar)
+      degrade_fixed_cracks<2>(stress, crack_frame[i], shear_retention, out);
+    else
+      degrade_fixed_cracks<3>(stress, crack_frame[i], shear_retention, out);
+  } else {
+    const double d = effective_stress ? atom->damage[i] : 0.0;
+    if (planar)
+      degrade_tension<2>(stress, d, out);
+    else
+      degrade_tension<3>(stress, d, out);
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -754,4 +896,90 @@ void FixSPHDamage::unpack_forward_comm(int n, int first, double *buf)
     opening[k] = buf[m++];
     volumes[k] = buf[m++];
   }
+}
+
+/* ----------------------------------------------------------------------
+   the crack frames of split fixed, per atom
+------------------------------------------------------------------------- */
+
+void FixSPHDamage::grow_arrays(int nmax)
+{
+  memory->grow(crack_frame, nmax, CRACK_FRAME_SIZE, "sph/damage:crack_frame");
+  array_atom = crack_frame;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHDamage::copy_arrays(int i, int j, int /*delflag*/)
+{
+  for (int k = 0; k < CRACK_FRAME_SIZE; k++) crack_frame[j][k] = crack_frame[i][k];
+}
+
+/* ----------------------------------------------------------------------
+   a new atom is intact: no frame yet
+------------------------------------------------------------------------- */
+
+void FixSPHDamage::set_arrays(int i)
+{
+  for (int k = 0; k < CRACK_FRAME_SIZE; k++) crack_frame[i][k] = 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSPHDamage::pack_exchange(int i, double *buf)
+{
+  for (int k = 0; k < CRACK_FRAME_SIZE; k++) buf[k] = crack_frame[i][k];
+  return CRACK_FRAME_SIZE;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSPHDamage::unpack_exchange(int nlocal, double *buf)
+{
+  for (int k = 0; k < CRACK_FRAME_SIZE; k++) crack_frame[nlocal][k] = buf[k];
+  return CRACK_FRAME_SIZE;
+}
+
+/* ----------------------------------------------------------------------
+   per-atom restart: the count of values first, as LAMMPS's restart files
+   chain the fixes' per-atom values
+------------------------------------------------------------------------- */
+
+int FixSPHDamage::pack_restart(int i, double *buf)
+{
+  buf[0] = CRACK_FRAME_SIZE + 1;
+  for (int k = 0; k < CRACK_FRAME_SIZE; k++) buf[k + 1] = crack_frame[i][k];
+  return CRACK_FRAME_SIZE + 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHDamage::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  for (int k = 0; k < CRACK_FRAME_SIZE; k++) crack_frame[nlocal][k] = extra[nlocal][m++];
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSPHDamage::size_restart(int /*nlocal*/)
+{
+  return CRACK_FRAME_SIZE + 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSPHDamage::maxsize_restart()
+{
+  return crack_frame ? CRACK_FRAME_SIZE + 1 : 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixSPHDamage::memory_usage()
+{
+  return crack_frame ? static_cast<double>(atom->nmax) * CRACK_FRAME_SIZE * sizeof(double) : 0.0;
 }

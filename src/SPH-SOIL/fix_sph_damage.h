@@ -34,6 +34,17 @@ class FixSPHDamage : public Fix {
   void restart(char *) override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
+  // the per-atom crack frames of split fixed: they move, migrate and restart with the atoms
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+  double memory_usage() override;
 
   // Fix sph/solid advances the stress of the atoms of the group (under the crack band model
   // their effective stress; under the paper's rule the stress itself, with its rate scaled
@@ -51,6 +62,11 @@ class FixSPHDamage : public Fix {
   // cut through: a cracked particle sees past its own cut (sph_crack.h's pair_weight)
   bool sees_through_own_cut() const { return see_through_own_cut; }
   bool stress_is_effective() const { return effective_stress; }
+  // split fixed: the cracks lie across the planes of a frame fixed per atom
+  bool has_fixed_cracks() const { return crack_frame != nullptr; }
+  // the stress local atom i of the group carries: its stress under the paper's rule; under
+  // the crack band its effective stress less the damaged part, by the fix's split
+  void carried_stress(int i, double out[6]) const;
   // under a crack speed: whether any particle of the group is still cracking, its damage
   // behind what its stress calls for after this step's update() (collective; false before
   // the step's first update)
@@ -70,8 +86,10 @@ class FixSPHDamage : public Fix {
   double band_factor;    // l_c = band_factor * dp
   int cut_pairs;         // cracks cut pair interactions
   bool see_through_own_cut;
-  int effective_stress;    // the atoms' stress is effective (crack band)
-  bool keep_residual;      // paper's rule: what a failed particle keeps
+  int effective_stress;      // the atoms' stress is effective (crack band)
+  bool keep_residual;        // paper's rule: what a failed particle keeps
+  double shear_retention;    // split fixed: the share of shear an open crack keeps
+  double **crack_frame;      // split fixed: per atom (sph_fixed_crack.h); else nullptr
   std::vector<double> strength_overrides, energy_overrides;    // 0 where pair_coeff's is used
   std::vector<double> strengths;                               // sigma_t per type
   std::vector<SPHSoil::CrackBand> bands;                       // per type
@@ -94,9 +112,12 @@ class FixSPHDamage : public Fix {
 
   void parse_per_type(const char *, const char *, const char *, std::vector<double> &);
   void check_types_present();
+  void check_frames();
   int find_positive_field(const char *keyword, const char *name);
   SPHSoil::CrackBand band_of(int) const;
   template <int DIM> void soften_atoms(int, int, int);
+  template <int DIM> void soften_fixed_crack_atoms(int, int, int);
+  double dissipated(int i, const SPHSoil::CrackBand &) const;
   void fail_atoms(int, int, int);
   bool may_start(int i) const;    // the nonlocal onset's gate for local atom i
   double max_increment() const;

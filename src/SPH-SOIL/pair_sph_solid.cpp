@@ -471,9 +471,11 @@ void PairSPHSolid::init_style()
   crack_flag = effective_stress_flag = 0;
   int through_fixes = 0, cutting_fixes = 0;
   damage_fixes.clear();
+  fixed_crack_fixes.clear();
   for (auto &fix : modify->get_fix_by_style("^sph/damage")) {
     auto damage_fix = dynamic_cast<FixSPHDamage *>(fix);
     damage_fixes.push_back(damage_fix);
+    if (damage_fix->has_fixed_cracks()) fixed_crack_fixes.push_back(damage_fix);
     if (damage_fix->cuts_pairs()) crack_flag = 1;
     if (damage_fix->stress_is_effective()) effective_stress_flag = 1;
     cutting_fixes += damage_fix->cuts_pairs();
@@ -879,6 +881,19 @@ int PairSPHSolid::any_damage() const
 }
 
 /* ----------------------------------------------------------------------
+   the fix sph/damage with split fixed whose group holds local atom i, or
+   nullptr (the rotating split, or no damage)
+------------------------------------------------------------------------- */
+
+const FixSPHDamage *PairSPHSolid::fixed_crack_owner(int i) const
+{
+  const int mask = atom->mask[i];
+  for (const auto damage_fix : fixed_crack_fixes)
+    if (mask & damage_fix->groupbit) return damage_fix;
+  return nullptr;
+}
+
+/* ----------------------------------------------------------------------
    the cut of local atoms [from, to): how much of their pairs a crack through
    them takes (sph_crack.h)
 ------------------------------------------------------------------------- */
@@ -1274,10 +1289,21 @@ void PairSPHSolid::compute_force_terms(int from, int to)
     if (correction_flag)
       for (int k = 0; k < 6; k++) inverse[k] = terms[MOMENT + k];
     const double *moment = correction_flag ? inverse : nullptr;
-    if (planar)
+    const FixSPHDamage *fixed_cracks = fixed_crack_owner(i);
+    if (fixed_cracks) {
+      // the frame's split gives the carried stress, whose tensile part the artificial
+      // stress takes, as the rotating split's does
+      double carried[6];
+      fixed_cracks->carried_stress(i, carried);
+      if (planar)
+        force_terms<2>(carried, 0.0, false, rho[i], moment, epsilon, terms);
+      else
+        force_terms<3>(carried, 0.0, false, rho[i], moment, epsilon, terms);
+    } else if (planar) {
       force_terms<2>(stress[i], damage[i], split, rho[i], moment, epsilon, terms);
-    else
+    } else {
       force_terms<3>(stress[i], damage[i], split, rho[i], moment, epsilon, terms);
+    }
   }
   if (crack_active) update_crack_cuts(from, to);
 }
@@ -1390,7 +1416,10 @@ double PairSPHSolid::strain_energy(int i) const
   const ElasticMaterial &m = materials[atom->type[i]];
   const double d = effective_stress_flag ? atom->damage[i] : 0.0;
   double carried[6];
-  if (domain->dimension == 2)
+  const FixSPHDamage *fixed_cracks = fixed_crack_owner(i);
+  if (fixed_cracks)
+    fixed_cracks->carried_stress(i, carried);
+  else if (domain->dimension == 2)
     degrade_tension<2>(atom->smd_stress[i], d, carried);
   else
     degrade_tension<3>(atom->smd_stress[i], d, carried);

@@ -133,7 +133,8 @@ class PairSPHSolid : public Pair {
   double **crack_field;         // gradient of the cut (3) and largest neighbouring cut
   double *crack_zone;           // > 0 where a pair of the atom can be cut
   bigint crack_field_step;      // step of the force pass that last computed the field
-  std::vector<class FixSPHDamage *> damage_fixes;    // they own each atom's strength
+  std::vector<class FixSPHDamage *> damage_fixes;         // they own each atom's strength
+  std::vector<class FixSPHDamage *> fixed_crack_fixes;    // those with split fixed
   enum { COMM_TERMS, COMM_FIRST_PASS, COMM_CRACKS, COMM_CUTS, COMM_DISPLACEMENT };
   int comm_stage;
 
@@ -176,6 +177,7 @@ class PairSPHSolid : public Pair {
   void update_crack_cuts(int, int);
   void set_defaults();
   int any_damage() const;
+  const class FixSPHDamage *fixed_crack_owner(int) const;
   int crack_field_current() const;
   // the cut of the crack that pair (i, j) crosses (del = x_j - x_i), in the inner loops
   double pair_crossing(int i, int j, const double *del) const

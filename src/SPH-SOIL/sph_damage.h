@@ -249,23 +249,30 @@ namespace SPHSoil {
     double damage;
   };
 
-  // The damage of one particle after its effective stress was advanced: d never decreases
-  // and follows the largest principal effective stress, growing by at most max_increment
-  // (HUGE_VAL: the crack band alone).  The Gershgorin bound skips every particle whose
-  // stress cannot exceed the strength.
+  // The damage across a crack whose opening stress (effective) is given: d never decreases
+  // and follows the opening stress, growing by at most max_increment (HUGE_VAL: the crack
+  // band alone).
+  inline SofteningStep soften_on(const CrackBand &band, double opening, double damage,
+                                 double max_increment)
+  {
+    if (opening <= band.strength()) return {damage, damage};
+    const double d = band.damage(opening / band.youngs_modulus());
+    const double target = d > damage ? d : damage;
+    if (!still_cracking(target, damage, max_increment)) return {target, target};
+    return {
+        target,
+        rate_bounded(damage, target, max_increment, damage_at_strength(opening, band.strength()))};
+  }
+
+  // The damage of one particle after its effective stress was advanced, on its largest
+  // principal effective stress (the rotating split).  The Gershgorin bound skips every
+  // particle whose stress cannot exceed the strength.
   template <int DIM>
   inline SofteningStep soften_step(const CrackBand &band, const double effective[6], double damage,
                                    double max_increment)
   {
     if (DIM == 3 && max_eigenvalue_bound(effective) <= band.strength()) return {damage, damage};
-    const double largest = largest_opening_stress<DIM>(effective);
-    if (largest <= band.strength()) return {damage, damage};
-    const double d = band.damage(largest / band.youngs_modulus());
-    const double target = d > damage ? d : damage;
-    if (!still_cracking(target, damage, max_increment)) return {target, target};
-    return {
-        target,
-        rate_bounded(damage, target, max_increment, damage_at_strength(largest, band.strength()))};
+    return soften_on(band, largest_opening_stress<DIM>(effective), damage, max_increment);
   }
 
   template <int DIM>

@@ -14,6 +14,39 @@ EXAMPLES = ROOT / "examples"
 POTENTIALS = ROOT / "potentials"
 LMP = os.environ.get("SPH_SOIL_LMP", str(ROOT / "build" / "lmp"))
 
+# A 3D block on a virtual-particle base, set moving by a smooth velocity field, up to its
+# time step: variables newton, px, py, pz (processors), correction; @PAIR_EXTRA@ and
+# ${damage} are replaced by the tests (test_mpi.py, test_fracture.py)
+MOVING_BLOCK = """# a 3D block on a virtual-particle base, set moving by a smooth velocity field
+units           si
+atom_style      sph/solid
+atom_modify     map array
+comm_modify     vel yes
+newton          ${newton}
+processors      ${px} ${py} ${pz}
+boundary        s p s
+lattice         sc 1e-3 origin 0.5 0.5 0.5
+region          box block 0 12 0 6 -3 6
+create_box      2 box
+region          soil block INF INF INF INF 0 6
+region          base block INF INF INF INF -3 0
+create_atoms    1 region soil
+create_atoms    2 region base
+group           soil type 1
+group           base type 2
+set             group all mass $(1330*1e-9)
+set             group all sph/rho 1330
+pair_style      sph/solid 1e-3 gradient_correction ${correction} @PAIR_EXTRA@
+pair_coeff      * * 4e6 0.2 1330
+variable        vx atom 0.05*sin(x/0.004)*z/0.006
+variable        vz atom 0.03*cos(y/0.003)*z/0.006
+velocity        soil set v_vx 0 v_vz
+fix             integrate soil sph/solid
+fix             wall base sph/wall zlo 0.0
+${damage}
+timestep        5e-6
+"""
+
 
 class LammpsRun:
     """Runs lmp on an input file in a scratch folder and keeps what it printed."""

@@ -150,6 +150,20 @@ CASES = {
                                           r"Fix sph/damage dmg: nonlocal radius 0\.005 needs ghost "
                                           r"atoms to 0\.006 .*beyond the communication cutoff 0\.003[0-9]*: add "
                                           r"'comm_modify cutoff 0\.006'"),
+    "damage split unknown": (dict(extra="fix dmg all sph/damage strength 1 4000 energy 1 0.5 "
+                                        "split sideways"),
+                             r"Fix sph/damage: split sideways must be 'rotating' or 'fixed'"),
+    "damage split fixed without retention": (dict(extra="fix dmg all sph/damage strength 1 4000 "
+                                                        "energy 1 0.5 split fixed"),
+                                             r"Illegal fix sph/damage split fixed command: missing "
+                                             r"argument"),
+    "damage split fixed retention above 1": (dict(extra="fix dmg all sph/damage strength 1 4000 "
+                                                        "energy 1 0.5 split fixed 1.5"),
+                                             r"Fix sph/damage: split fixed retention 1\.5 must lie "
+                                             r"in \[0, 1\]"),
+    "damage split with the paper's rule": (dict(extra="fix dmg all sph/damage model brittle "
+                                                       "strength 1 4000 split fixed 0"),
+                                           r"'split' belongs to model softening"),
     "damage crack speed negative": (dict(extra="fix dmg all sph/damage strength 1 4000 energy 1 0.5 "
                                            "speed -1"),
                                     r"Fix sph/damage: speed -1 must be a crack speed >= 0"),

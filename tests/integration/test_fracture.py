@@ -8,8 +8,8 @@ import sys
 import numpy as np
 import pytest
 
-from conftest import EXAMPLES
-from sphsoil.lammps_output import thermo_runs
+from conftest import EXAMPLES, MOVING_BLOCK
+from sphsoil.lammps_output import last_frame, thermo_runs
 
 BAR = EXAMPLES / "bar" / "in.bar"
 E, NU, SIGMA_T = 4.0e6, 0.2, 4.0e3    # the paper's soil
@@ -332,3 +332,67 @@ def test_nonlocal_onset_waits_for_a_loaded_volume(dim, model):
     assert np.all(damage[~band] == 0.0)
     # a particle that has started goes on by its own strain: the same damage as the local rule
     assert np.allclose(damage[deep], local[deep], rtol=1e-12)
+
+
+# --- fixed cracks (fix sph/damage split fixed) ----------------------------------------------
+
+# the moving block of test_mpi.py, cracked by a low strength, its cracks fixed
+FIXED_CRACKS = "fix damage soil sph/damage strength 1 1000 energy 1 1e-3 split fixed @RETENTION@"
+FIXED_CRACK_BLOCK = MOVING_BLOCK.replace("@PAIR_EXTRA@", "").replace("${damage}", FIXED_CRACKS) + """
+compute         s soil property/atom sxx syy szz sxy sxz syz &
+                sxx_eff syy_eff szz_eff sxy_eff sxz_eff syz_eff damage
+dump            out soil custom 200 final.dump id c_s[*] f_damage[*]
+dump_modify     out sort id format float %.17g
+run             200
+"""
+
+
+def carried_by_fixed_cracks(effective, frames, retention):
+    """The carried stress of doc/fix_sph_damage.rst's split fixed, written apart from the
+    package: per atom, the effective stress in the frame (n1, n2, n1 x n2), each open plane's
+    normal stress times 1 - d, shear times 1 - (1 - beta) max(d_open), back to the lab."""
+    out = np.empty_like(effective)
+    for a, (s, f) in enumerate(zip(effective, frames)):
+        if not np.any(f[6:9] > 0.0):    # no crack yet: no frame
+            out[a] = s
+            continue
+        sigma = np.array([[s[0], s[3], s[4]], [s[3], s[1], s[5]], [s[4], s[5], s[2]]])
+        n = np.array([f[0:3], f[3:6], np.cross(f[0:3], f[3:6])])
+        local = n @ sigma @ n.T
+        d_open = np.where(np.diag(local) > 0.0, f[6:9], 0.0)
+        keep = 1.0 - (1.0 - retention) * np.maximum.outer(d_open, d_open)
+        np.fill_diagonal(keep, 1.0 - d_open)
+        carried = n.T @ (local * keep) @ n
+        out[a] = [carried[0, 0], carried[1, 1], carried[2, 2], carried[0, 1], carried[0, 2],
+                  carried[1, 2]]
+    return out
+
+
+@pytest.mark.parametrize("retention", [0.0, 0.4])
+def test_fixed_cracks_carry_the_stress_of_their_frames(lmp_run, retention):
+    """Under split fixed the stress a particle carries (the sxx ... syz outputs, the stress
+    the pair uses) is its effective stress split in its crack frame, as the doc page writes
+    it; the frames (f_damage[1..9]) are orthonormal, their damages in [0, 1], and a
+    particle's damage is that of its most damaged plane."""
+    lmp_run.script(FIXED_CRACK_BLOCK.replace("@RETENTION@", str(retention)),
+                   variables={"newton": "on", "px": "*", "py": "*", "pz": "*", "correction": "yes"})
+    _, _, data = last_frame(lmp_run.workdir / "final.dump")
+    carried = np.column_stack([data[f"c_s[{k}]"] for k in range(1, 7)])
+    effective = np.column_stack([data[f"c_s[{k}]"] for k in range(7, 13)])
+    damage = data["c_s[13]"]
+    frames = np.column_stack([data[f"f_damage[{k}]"] for k in range(1, 10)])
+    cracked = damage > 0.0
+    print(f"{cracked.sum()} of {len(damage)} particles cracked, "
+          f"{(frames[:, 7] > 0).sum()} across a second plane")
+    assert cracked.sum() > 10 and (damage >= 0.99).sum() > 0
+    assert np.all(frames[~cracked] == 0.0)
+    n1, n2 = frames[cracked, 0:3], frames[cracked, 3:6]
+    assert np.allclose(np.linalg.norm(n1, axis=1), 1.0, atol=1e-12)
+    assert np.allclose(np.linalg.norm(n2, axis=1), 1.0, atol=1e-12)
+    assert np.abs(np.einsum("ij,ij->i", n1, n2)).max() < 1e-12
+    assert np.all((frames[:, 6:9] >= 0.0) & (frames[:, 6:9] <= 1.0))
+    assert np.array_equal(damage, frames[:, 6:9].max(axis=1))
+    reference = carried_by_fixed_cracks(effective, frames, retention)
+    assert np.abs(carried - reference).max() <= 1e-9 * np.abs(effective).max()
+    # the split changed something: cracked particles carry less than their effective stress
+    assert np.abs(carried - effective)[cracked].max() > 0.1 * np.abs(effective).max()

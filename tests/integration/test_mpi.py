@@ -4,38 +4,10 @@ the same elastic run, and the same crack band run (damage, and cracks that cut p
 import numpy as np
 import pytest
 
+from conftest import MOVING_BLOCK
 from sphsoil.lammps_output import last_frame
 
-INPUT = """
-# a 3D block on a virtual-particle base, set moving by a smooth velocity field
-units           si
-atom_style      sph/solid
-atom_modify     map array
-comm_modify     vel yes
-newton          ${newton}
-processors      ${px} ${py} ${pz}
-boundary        s p s
-lattice         sc 1e-3 origin 0.5 0.5 0.5
-region          box block 0 12 0 6 -3 6
-create_box      2 box
-region          soil block INF INF INF INF 0 6
-region          base block INF INF INF INF -3 0
-create_atoms    1 region soil
-create_atoms    2 region base
-group           soil type 1
-group           base type 2
-set             group all mass $(1330*1e-9)
-set             group all sph/rho 1330
-pair_style      sph/solid 1e-3 gradient_correction ${correction} @PAIR_EXTRA@
-pair_coeff      * * 4e6 0.2 1330
-variable        vx atom 0.05*sin(x/0.004)*z/0.006
-variable        vz atom 0.03*cos(y/0.003)*z/0.006
-velocity        soil set v_vx 0 v_vz
-fix             integrate soil sph/solid
-fix             wall base sph/wall zlo 0.0
-${damage}
-timestep        5e-6
-compute         s soil property/atom sxx syy szz sxy sxz syz rho x0 y0 z0 damage
+INPUT = MOVING_BLOCK + """compute         s soil property/atom sxx syy szz sxy sxz syz rho x0 y0 z0 damage
 dump            out soil custom 200 final.dump id xu yu zu vx vy vz c_s[*]
 dump_modify     out sort id format float %.17g
 run             200
@@ -105,16 +77,23 @@ def test_openmp_variant_agrees(lmp_run, ranks):
     assert_agrees(threaded, reference, ranks)
 
 
-def test_crack_band_state_agrees_on_one_two_and_three_ranks(lmp_run):
+# under split fixed the per-atom crack frames, with the lists rebuilt every 10 steps and the
+# atoms sorted every 20, so that each rank reorders its atoms (and their frames) its own way
+FIXED_CRACK_BAND = (CRACK_BAND + " split fixed 0\nneigh_modify every 10 delay 0 check no\n"
+                    "atom_modify sort 20 0.002")
+
+
+@pytest.mark.parametrize("damage", [CRACK_BAND, FIXED_CRACK_BAND], ids=["rotating", "fixed"])
+def test_crack_band_state_agrees_on_one_two_and_three_ranks(lmp_run, damage):
     """Damage, the stress it leaves and the cut pairs are the same whatever the ranks, the
     grid and newton: the damage reaches ghosts, and the cut fields are merged exactly."""
-    reference = final_state(lmp_run, 1, "on", "yes", damage=CRACK_BAND)
+    reference = final_state(lmp_run, 1, "on", "yes", damage=damage)
     damaged = reference["c_s[11]"] > 0
     cracked = reference["c_s[11]"] >= 0.99
     print(f"{damaged.sum()} damaged particles, {cracked.sum()} cracked, of {len(damaged)}")
     assert damaged.sum() > 10 and cracked.sum() > 0
     for nprocs, newton, grid in ((2, "on", "2 1 1"), (3, "on", "1 1 3"), (2, "off", "* * *")):
-        other = final_state(lmp_run, nprocs, newton, "yes", grid, damage=CRACK_BAND)
+        other = final_state(lmp_run, nprocs, newton, "yes", grid, damage=damage)
         assert_agrees(other, reference, (nprocs, newton, grid), damage=True)
 
 

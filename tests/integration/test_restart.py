@@ -1,10 +1,12 @@
 """No data lost: a desiccation run restarted half way matches the run carried on in one
 process, and write_data / read_data round-trip every field of atom_style sph/solid."""
 
+import re
+
 import numpy as np
 import pytest
 
-from conftest import EXAMPLES
+from conftest import EXAMPLES, lammps_error
 from sphsoil.lammps_output import dump_frames
 
 # the example's setup (every fix of the default drying: crack band, quasi-static control,
@@ -21,21 +23,21 @@ STATE = ("dump final soil custom 1 final.dump id x y vx vy c_props[*] c_more[*]\
 MORE = "compute more soil property/atom rho sxy syz sxz\n"
 
 
-def continued_in_one_process(lmp_run, tau, law, ratio, steady, hourglass, nprocs):
+def continued_in_one_process(lmp_run, tau, law, ratio, steady, hourglass, nprocs, split):
     """The reference: two run commands in one process (on nprocs ranks), the second with the
     same setup a restart gets (re-neighbouring, re-sorting, forces recomputed)."""
     text = MOULD_2D + f"run             {HALF}\n" + MORE + STATE + f"run             {HALF}\n"
     settings = {**SETTINGS, "tau": tau, "law": law, "control": ratio, "steady": steady,
-                "hourglass": hourglass}
+                "hourglass": hourglass, "split": split, "retention": 0}
     lmp_run.script(text, name="in.reference", variables=settings, log="log.reference",
                    nprocs=nprocs)
     return last_state(lmp_run.workdir / "final.dump"), shrinkage(lmp_run.workdir / "log.reference")
 
 
-def restarted(lmp_run, tau, law, ratio, steady, hourglass, nprocs):
+def restarted(lmp_run, tau, law, ratio, steady, hourglass, nprocs, split):
     first = MOULD_2D + f"run             {HALF}\nwrite_restart   half.restart\n"
     settings = {**SETTINGS, "tau": tau, "law": law, "control": ratio, "steady": steady,
-                "hourglass": hourglass}
+                "hourglass": hourglass, "split": split, "retention": 0}
     lmp_run.script(first, name="in.first", variables=settings, log="log.first", nprocs=nprocs)
     # the second half: geometry, atoms, pair style and the fixes' state come from the file;
     # the fixes are given again under their IDs, which hands them their saved state
@@ -49,7 +51,8 @@ def restarted(lmp_run, tau, law, ratio, steady, hourglass, nprocs):
              "fix base base sph/wall ylo 0.0" + (f" shear_strength {tau}" if tau else ""),
              "fix dry soil sph/shrink ramp time ${ramp} strain ${strain} rule ${rule} "
              f"control kinetic {ratio} law {law}" + (f" steady {steady}" if steady else ""),
-             "fix damage soil sph/damage energy * 0.02",
+             "fix damage soil sph/damage energy * 0.02"
+             + (" split fixed 0" if split == "fixed" else ""),
              "fix weight soil gravity 9.81 vector 0 -1 0",
              f"fix damp soil viscous $(1330*{dx!r}^2/0.02)",
              "compute props soil property/atom damage sxx syy szz x0 y0", MORE.strip(),
@@ -76,13 +79,17 @@ def shrinkage(log):
 # measure subtracts, per-atom state the file holds (0: none); hourglass: the pair's control,
 # whose stiffness the file holds (the last cases have every piece of the 3D example's
 # drying); nprocs: on 2 ranks each rank but the first takes the pair's, the wall's and the
-# fixes' global state from rank 0's broadcasts, which one rank never exercises
-@pytest.mark.parametrize("tau, law, ratio, steady, hourglass, nprocs",
-                         [(0, "hold", 0.01, 0, 0, 1), (500, "scale", 0.001, 0, 0, 1),
-                          (500, "scale", 0.001, 0.001, 0.3, 1),
-                          (500, "scale", 0.001, 0.001, 0.3, 2)])
-def test_restart_continues_bitwise(lmp_run, tau, law, ratio, steady, hourglass, nprocs):
-    settings = (tau, law, ratio, steady, hourglass, nprocs)
+# fixes' global state from rank 0's broadcasts, which one rank never exercises; split: under
+# fixed, fix sph/damage's per-atom crack frames, which the restart file holds and the atoms
+# carry from rank to rank
+@pytest.mark.parametrize("tau, law, ratio, steady, hourglass, nprocs, split",
+                         [(0, "hold", 0.01, 0, 0, 1, "rotating"),
+                          (500, "scale", 0.001, 0, 0, 1, "rotating"),
+                          (500, "scale", 0.001, 0.001, 0.3, 1, "rotating"),
+                          (500, "scale", 0.001, 0.001, 0.3, 2, "rotating"),
+                          (500, "scale", 0.001, 0.001, 0.3, 2, "fixed")])
+def test_restart_continues_bitwise(lmp_run, tau, law, ratio, steady, hourglass, nprocs, split):
+    settings = (tau, law, ratio, steady, hourglass, nprocs, split)
     reference, reference_shrinkage = continued_in_one_process(lmp_run, *settings)
     continued, continued_shrinkage = restarted(lmp_run, *settings)
     assert reference["c_props[1]"].sum() > 0, "the run should have damaged particles"
@@ -152,3 +159,10 @@ run 0
         assert np.array_equal(expected, after[column]), column
     text = (lmp_run.workdir / "state.data").read_text()
     assert "Pair Coeffs" in text and "6000000 0.3 1500" in text.replace("e+06", "000000")
+    # the damage of a data file has no crack frames: split fixed refuses it, by name
+    refused = read.replace("run 0\n", "fix integrate all sph/solid\n"
+                           "fix damage all sph/damage strength * 4000 energy * 0.5 split fixed 0\n"
+                           "run 0\n")
+    output = lmp_run.script(refused, name="in.refused", expect_error=True)
+    assert re.search(r"Fix sph/damage damage: split fixed: an atom of the group is damaged but "
+                     r"has no crack frame \(its damage came from a data file", lammps_error(output))
