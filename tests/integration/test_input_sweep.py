@@ -237,6 +237,16 @@ STYLES = {
                 ("band", Keyword("band")), ("1.7", Real("band", 0.0, 100.0, True, False)),
                 ("cut", Keyword("cut")),
                 ("yes", Boolean("cut", "through"))]),
+    "fix sph/damage split fixed": dict(
+        style="sph/damage", before=PAIR + INTEGRATE, after=RUN,
+        tokens=[("fix", Fixed("command")), ("dmg", Fixed("ID")), ("all", Fixed("group")),
+                ("sph/damage", Fixed("style")),
+                ("strength", Keyword("strength")),
+                ("*", Types("types")), ("4000", Real("strength", lo=0.0)),
+                ("energy", Keyword("energy")),
+                ("*", Types("types")), ("0.5", Real("energy", lo=0.0)),
+                ("split", Keyword("split")), ("fixed", Word("split", "fixed")),
+                ("0.3", Real("retention", 0.0, 1.0, False, False))]),
     "fix sph/damage brittle": dict(
         style="sph/damage", before=PAIR + INTEGRATE, after=RUN,
         tokens=[("fix", Fixed("command")), ("dmg", Fixed("ID")), ("all", Fixed("group")),
