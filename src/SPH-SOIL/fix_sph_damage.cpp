@@ -236,6 +236,8 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
     atom->add_callback(Atom::RESTART);
     for (int i = 0; i < atom->nlocal; i++) FixSPHDamage::set_arrays(i);
     restart_peratom = 1;
+    create_attribute = 1;    // atoms created later start intact (set_arrays)
+    maxexchange = CRACK_FRAME_SIZE;
     peratom_flag = 1;
     size_peratom_cols = CRACK_FRAME_SIZE;
     peratom_freq = 1;
@@ -338,8 +340,8 @@ void FixSPHDamage::check_frames()
   if (any_bad)
     error->all(FLERR,
                "Fix sph/damage {}: split fixed: an atom of the group is damaged but has no "
-               "crack frame (its damage came from a data file, which holds no frames; a "
-               "restart file holds them)",
+               "crack frame (its damage came from a data file, which holds no frames, or "
+               "from a run before this fix was defined again; a restart file holds them)",
                id);
 }
 
@@ -554,8 +556,14 @@ void FixSPHDamage::average_opening_stress(int integrated)
       continue;
     }
     volumes[i] = rmass[i] / rho[i];
-    opening[i] = planar ? carried_opening_stress<2>(stress[i], damage[i], effective)
-                        : carried_opening_stress<3>(stress[i], damage[i], effective);
+    if (crack_frame) {
+      double carried[6];
+      carried_stress(i, carried);
+      opening[i] = planar ? largest_opening_stress<2>(carried) : largest_opening_stress<3>(carried);
+    } else {
+      opening[i] = planar ? carried_opening_stress<2>(stress[i], damage[i], effective)
+                          : carried_opening_stress<3>(stress[i], damage[i], effective);
+    }
     averaged[i] = opening[i];
     if (damage[i] <= 0.0 && opening[i] >= strength_of(i) && (mask[i] & integrated)) held = 1;
   }
@@ -728,14 +736,10 @@ double FixSPHDamage::max_increment() const
 bool FixSPHDamage::lags(int i, const CrackBand &band) const
 {
   if (!(atom->mask[i] & softened_bits)) return false;
-  if (crack_frame) {
-    // a copy: the step's softening, not this question, advances the frame
-    double frame[CRACK_FRAME_SIZE];
-    for (int k = 0; k < CRACK_FRAME_SIZE; k++) frame[k] = crack_frame[i][k];
+  if (crack_frame)
     return domain->dimension == 2
-        ? soften_fixed_cracks<2>(band, atom->smd_stress[i], frame, max_increment()).cracking
-        : soften_fixed_cracks<3>(band, atom->smd_stress[i], frame, max_increment()).cracking;
-  }
+        ? fixed_cracks_lag<2>(band, atom->smd_stress[i], crack_frame[i], max_increment())
+        : fixed_cracks_lag<3>(band, atom->smd_stress[i], crack_frame[i], max_increment());
   const double d = atom->damage[i];
   const double target = domain->dimension == 2 ? soften<2>(band, atom->smd_stress[i], d)
                                                : soften<3>(band, atom->smd_stress[i], d);

@@ -151,7 +151,33 @@ namespace SPHSoil {
       if (still_cracking(step.target, step.damage, max_increment)) cracking = true;
       d = step.damage;
     }
+    // the two principal solvers may part in round-off at the strength: a frame whose planes
+    // all stayed intact is no frame
+    if (!frame_fixed(frame))
+      for (int k = 0; k < CRACK_FRAME_SIZE; k++) frame[k] = 0.0;
     return {largest_plane_damage(frame), cracking};
+  }
+
+  // Whether a particle still cracks: the damage of one of its planes more than one step's
+  // growth behind what the plane's normal stress calls for (an intact particle: its largest
+  // principal stress), without advancing anything.
+  template <int DIM>
+  inline bool fixed_cracks_lag(const CrackBand &band, const double effective[6],
+                               const double frame[], double max_increment)
+  {
+    if (!frame_fixed(frame)) {
+      const SofteningStep first = soften_step<DIM>(band, effective, 0.0, HUGE_VAL);
+      return still_cracking(first.target, 0.0, max_increment);
+    }
+    double n[3][3];
+    frame_normals(frame, n);
+    for (int k = 0; k < DIM; k++) {
+      const double d = frame[PLANE_DAMAGE + k];
+      const SofteningStep step =
+          soften_on(band, frame_component(effective, n[k], n[k]), d, HUGE_VAL);
+      if (still_cracking(step.target, d, max_increment)) return true;
+    }
+    return false;
   }
 
 }    // namespace SPHSoil

@@ -236,3 +236,36 @@ TEST(FixedCrack, PlaneStrainCracksInPlaneOnly)
   // a frame on the principal axes with one plane cracked: the rotating split, to round-off
   for (int c = 0; c < 6; c++) EXPECT_NEAR(nominal[c], rotating[c], 1e-9 * largest_abs(effective));
 }
+
+// A particle still cracks while one of its planes lags what its normal stress calls for by
+// more than one step's growth after the step: the softening step's own answer, asked again
+// without advancing the frame (as output 5 asks it between steps).
+TEST(FixedCrack, LagIsTheSofteningStepsOwnAnswer)
+{
+  const CrackBand band(SofteningLaw::LINEAR, E, SIGMA_T, 0.02, 1e-3);
+  const double axis[3] = {1.0, 0.0, 0.2};
+  double R[3][3];
+  rotation(axis, 0.6, R);
+  const double principal[3] = {6e3, 1e3, -1e3};
+  double effective[6];
+  rotated_diagonal(principal, R, effective);
+  const double increment = 1e-3;
+  double frame[CRACK_FRAME_SIZE] = {0.0};
+  // intact and loaded past its strength: a step would not catch up
+  EXPECT_TRUE(fixed_cracks_lag<3>(band, effective, frame, increment));
+  int steps = 0;
+  for (; steps < 10000; steps++) {
+    const FixedCrackStep step = soften_fixed_cracks<3>(band, effective, frame, increment);
+    double after[CRACK_FRAME_SIZE];
+    for (int k = 0; k < CRACK_FRAME_SIZE; k++) after[k] = frame[k];
+    EXPECT_EQ(fixed_cracks_lag<3>(band, effective, frame, increment), step.cracking) << steps;
+    for (int k = 0; k < CRACK_FRAME_SIZE; k++) EXPECT_EQ(frame[k], after[k]);    // unchanged
+    if (!step.cracking) break;
+  }
+  // the first step to 1 - sigma_t / sigma_1 = 1/3, then 1e-3 a step: after i more, d = 1/3 +
+  // i 1e-3, which stops cracking at the first i with 10/27 - d <= 1e-3, i = 37
+  EXPECT_EQ(steps, 37);
+  soften_fixed_cracks<3>(band, effective, frame, increment);
+  EXPECT_NEAR(frame[PLANE_DAMAGE], band.damage(6e3 / E), 1e-12);
+  EXPECT_FALSE(fixed_cracks_lag<3>(band, effective, frame, increment));
+}
