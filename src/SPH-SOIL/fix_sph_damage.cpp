@@ -786,7 +786,7 @@ void FixSPHDamage::count(double *totals)
     // volume grows with the crack's opening, which its continuity equation sees
     const double reference_volume =
         atom->rmass[i] / pair->material(atom->type[i]).reference_density;
-    local[DISSIPATED] += reference_volume * dissipated(i, band);
+    local[DISSIPATED] += reference_volume * dissipated(i, band, kappa);
   }
   if (model == Model::BRITTLE) local[DISSIPATED] = released;
   MPI_Allreduce(local, all, NVALUES + 1, MPI_DOUBLE, MPI_SUM, world);
@@ -795,13 +795,14 @@ void FixSPHDamage::count(double *totals)
 }
 
 /* ----------------------------------------------------------------------
-   energy per unit volume the crack band of local atom i has dissipated:
-   under split fixed the sum over the planes of its frame
+   energy per unit volume the crack band of local atom i has dissipated, its
+   history kappa at hand: under split fixed the sum over the planes of its
+   frame
 ------------------------------------------------------------------------- */
 
-double FixSPHDamage::dissipated(int i, const CrackBand &band) const
+double FixSPHDamage::dissipated(int i, const CrackBand &band, double kappa) const
 {
-  if (!crack_frame) return band.dissipated(band.history(atom->damage[i]));
+  if (!crack_frame) return band.dissipated(kappa);
   double sum = 0.0;
   for (int k = 0; k < 3; k++) {
     const double d = crack_frame[i][PLANE_DAMAGE + k];

@@ -117,7 +117,7 @@ class FixSPHDamage : public Fix {
   SPHSoil::CrackBand band_of(int) const;
   template <int DIM> void soften_atoms(int, int, int);
   template <int DIM> void soften_fixed_crack_atoms(int, int, int);
-  double dissipated(int i, const SPHSoil::CrackBand &) const;
+  double dissipated(int i, const SPHSoil::CrackBand &, double kappa) const;
   void fail_atoms(int, int, int);
   bool may_start(int i) const;    // the nonlocal onset's gate for local atom i
   double max_increment() const;
