@@ -29,18 +29,14 @@ namespace SPHSoil {
     double sound_speed() const { return std::sqrt(p_wave_modulus() / reference_density); }
   };
 
-  // One explicit step of d(sigma)/dt = (1 - d) (2G e' + K tr(D) I + sigma W^T + W sigma).
-  // L[a][b] = dv_a/dx_b; D and W are its symmetric and skew parts.  The rotation is
-  // integrated with the Hughes-Winget (Cayley) rotation Q = (I - dt W/2)^-1 (I + dt W/2),
-  // which is exactly orthogonal: a rigid spin of any size and any number of steps leaves
-  // the principal stresses untouched, where a forward Euler step of the rotation terms
-  // would inflate them by (1 + (2 w dt)^2)^(1/2) per step.  To first order in dt both are
-  // the Jaumann rate of eq. (10).  In 2D the z row and column of L are zero: plane strain.
-  inline void jaumann_hooke_update(const double L[3][3], double dt, double bulk, double shear,
-                                   double intact_fraction, double sigma[6])
+  // The rotation of one step of spin W = (L - L^T) / 2: the Hughes-Winget (Cayley) rotation
+  // Q = (I - dt W/2)^-1 (I + dt W/2), which is exactly orthogonal, so that a rigid spin of any
+  // size and any number of steps leaves the principal stresses untouched, where a forward
+  // Euler step of the rotation terms would inflate them by (1 + (2 w dt)^2)^(1/2) per step.
+  // To first order in dt it is the Jaumann rate's rotation.  A vector that turns with the
+  // material, as a crack's normal, goes to Q n over the step, a stress to Q sigma Q^T.
+  inline void spin_rotation(const double L[3][3], double dt, double Q[3][3])
   {
-    if (intact_fraction <= 0.0) return;    // fully damaged: eq. (10) freezes the stress
-
     // half-step spin A = dt W / 2 and its axial vector a (A x = a cross x)
     const double ax = 0.25 * dt * (L[2][1] - L[1][2]);
     const double ay = 0.25 * dt * (L[0][2] - L[2][0]);
@@ -50,13 +46,23 @@ namespace SPHSoil {
     const double a2 = ax * ax + ay * ay + az * az;
     const double f = 2.0 / (1.0 + a2);
     const double aa[3] = {ax, ay, az};
-    double Q[3][3];
     for (int i = 0; i < 3; i++)
       for (int j = 0; j < 3; j++) {
         const double A2ij = aa[i] * aa[j] - (i == j ? a2 : 0.0);
         Q[i][j] = (i == j ? 1.0 : 0.0) + f * (A[i][j] + A2ij);
       }
+  }
 
+  // One explicit step of d(sigma)/dt = (1 - d) (2G e' + K tr(D) I + sigma W^T + W sigma).
+  // L[a][b] = dv_a/dx_b; D and W are its symmetric and skew parts; the rotation terms are
+  // integrated with spin_rotation.  In 2D the z row and column of L are zero: plane strain.
+  inline void jaumann_hooke_update(const double L[3][3], double dt, double bulk, double shear,
+                                   double intact_fraction, double sigma[6])
+  {
+    if (intact_fraction <= 0.0) return;    // fully damaged: eq. (10) freezes the stress
+
+    double Q[3][3];
+    spin_rotation(L, dt, Q);
     double s[3][3], qs[3][3];
     to_matrix(sigma, s);
     for (int i = 0; i < 3; i++)

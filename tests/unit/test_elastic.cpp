@@ -11,19 +11,11 @@ using namespace LAMMPS_NS::SPHSoil;
 using sph_soil_test::principal_values;
 using sph_soil_test::rotated_diagonal;
 using sph_soil_test::rotation;
+using sph_soil_test::spin_gradient;
 
 namespace {
 const ElasticMaterial soil{4.0e6, 0.2, 1330.0};    // the paper's Table 1
 constexpr double pi = 3.14159265358979323846;
-
-// velocity gradient of a rigid spin with angular velocity omega about axis n (unit)
-void spin_gradient(const double n[3], double omega, double L[3][3])
-{
-  const double w[3] = {omega * n[0], omega * n[1], omega * n[2]};
-  const double W[3][3] = {{0, -w[2], w[1]}, {w[2], 0, -w[0]}, {-w[1], w[0], 0}};
-  for (int i = 0; i < 3; i++)
-    for (int j = 0; j < 3; j++) L[i][j] = W[i][j];
-}
 }    // namespace
 
 TEST(ElasticMaterial, ModuliAndPWaveSpeedOfThePapersSoil)

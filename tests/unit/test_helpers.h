@@ -28,6 +28,15 @@ inline void rotated_diagonal(const double l[3], const double R[3][3], double s[6
   LAMMPS_NS::SPHSoil::from_principal(l, R, s);
 }
 
+// the velocity gradient of a rigid spin omega about the unit axis n: L = W, W x = omega n x x
+inline void spin_gradient(const double n[3], double omega, double L[3][3])
+{
+  const double w[3] = {omega * n[0], omega * n[1], omega * n[2]};
+  const double W[3][3] = {{0, -w[2], w[1]}, {w[2], 0, -w[0]}, {-w[1], w[0], 0}};
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) L[i][j] = W[i][j];
+}
+
 inline void principal_values(const double s[6], double lambda[3])
 {
   double V[3][3];
