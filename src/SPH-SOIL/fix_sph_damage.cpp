@@ -301,6 +301,8 @@ void FixSPHDamage::init()
     strengths[t] = strength_overrides[t] > 0.0 ? strength_overrides[t] : pair->tensile_strength(t);
 
   bands.assign(atom->ntypes + 1, CrackBand());
+  cracked_planes.assign(atom->ntypes + 1, CrackedElasticity());
+  for (int t = 1; t <= atom->ntypes; t++) cracked_planes[t] = CrackedElasticity(pair->material(t));
   band_width = band_factor * pair->particle_spacing();
   if (model == Model::SOFTENING)
     for (int t = 1; t <= atom->ntypes; t++) {
@@ -651,8 +653,9 @@ template <int DIM> void FixSPHDamage::soften_atoms(int from, int to, int integra
 }
 
 /* ----------------------------------------------------------------------
-   split fixed: each plane of an atom's frame softens on its own normal
-   stress; the atom's damage is that of its most damaged plane
+   split fixed: each atom's frame turns with its spin, then each plane
+   softens on its own normal stress; the atom's damage is that of its
+   most damaged plane
 ------------------------------------------------------------------------- */
 
 template <int DIM> void FixSPHDamage::soften_fixed_crack_atoms(int from, int to, int integrated)
@@ -663,13 +666,25 @@ template <int DIM> void FixSPHDamage::soften_fixed_crack_atoms(int from, int to,
   const int *mask = atom->mask;
   const double growth = max_increment();
   const bool per_atom_band = strength_index >= 0 || energy_index >= 0;
+  const double *const *gradients = pair->velocity_gradients();
+  const double dt = lmp->update->dt;
   int cracking = 0;
   for (int i = from; i < to; i++) {
     if (!(mask[i] & groupbit) || !(mask[i] & integrated)) continue;
+    // the frames fixed at earlier steps turn by the spin that turned the stress this step
+    if (frame_fixed(crack_frame[i])) {
+      const double *g = gradients[i];
+      const double L[3][3] = {{g[0], g[1], g[2]}, {g[3], g[4], g[5]}, {g[6], g[7], g[8]}};
+      double Q[3][3];
+      spin_rotation(L, dt, Q);
+      rotate_crack_frame(Q, crack_frame[i]);
+    }
     if (!may_start(i)) continue;
     const FixedCrackStep step = per_atom_band
-        ? soften_fixed_cracks<DIM>(band_of(i), stress[i], crack_frame[i], growth)
-        : soften_fixed_cracks<DIM>(bands[type[i]], stress[i], crack_frame[i], growth);
+        ? soften_fixed_cracks<DIM>(band_of(i), cracked_planes[type[i]], stress[i], crack_frame[i],
+                                   growth)
+        : soften_fixed_cracks<DIM>(bands[type[i]], cracked_planes[type[i]], stress[i],
+                                   crack_frame[i], growth);
     damage[i] = step.damage;
     if (step.cracking) cracking++;
   }
@@ -736,10 +751,12 @@ double FixSPHDamage::max_increment() const
 bool FixSPHDamage::lags(int i, const CrackBand &band) const
 {
   if (!(atom->mask[i] & softened_bits)) return false;
-  if (crack_frame)
+  if (crack_frame) {
+    const CrackedElasticity &planes = cracked_planes[atom->type[i]];
     return domain->dimension == 2
-        ? fixed_cracks_lag<2>(band, atom->smd_stress[i], crack_frame[i], max_increment())
-        : fixed_cracks_lag<3>(band, atom->smd_stress[i], crack_frame[i], max_increment());
+        ? fixed_cracks_lag<2>(band, planes, atom->smd_stress[i], crack_frame[i], max_increment())
+        : fixed_cracks_lag<3>(band, planes, atom->smd_stress[i], crack_frame[i], max_increment());
+  }
   const double d = atom->damage[i];
   const double target = domain->dimension == 2 ? soften<2>(band, atom->smd_stress[i], d)
                                                : soften<3>(band, atom->smd_stress[i], d);
@@ -820,10 +837,11 @@ void FixSPHDamage::carried_stress(int i, double out[6]) const
   const double *stress = atom->smd_stress[i];
   const bool planar = domain->dimension == 2;
   if (crack_frame) {
+    const CrackedElasticity &planes = cracked_planes[atom->type[i]];
     if (planar)
-      degrade_fixed_cracks<2>(stress, crack_frame[i], shear_retention, out);
+      degrade_fixed_cracks<2>(stress, crack_frame[i], shear_retention, planes, out);
     else
-      degrade_fixed_cracks<3>(stress, crack_frame[i], shear_retention, out);
+      degrade_fixed_cracks<3>(stress, crack_frame[i], shear_retention, planes, out);
   } else {
     const double d = effective_stress ? atom->damage[i] : 0.0;
     if (planar)

@@ -14,6 +14,7 @@ FixStyle(sph/damage,FixSPHDamage);
 
 #include "fix.h"
 #include "sph_damage.h"
+#include "sph_fixed_crack.h"
 
 #include <vector>
 
@@ -93,6 +94,7 @@ class FixSPHDamage : public Fix {
   std::vector<double> strength_overrides, energy_overrides;    // 0 where pair_coeff's is used
   std::vector<double> strengths;                               // sigma_t per type
   std::vector<SPHSoil::CrackBand> bands;                       // per type
+  std::vector<SPHSoil::CrackedElasticity> cracked_planes;      // per type, split fixed
   double band_width;
   char *strength_field;    // d_name of a per-atom strength, or nullptr
   int strength_index;      // its index among atom->dvector

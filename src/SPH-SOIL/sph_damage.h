@@ -159,6 +159,15 @@ namespace SPHSoil {
     // the uniaxial stress along a monotonic loading to strain eps
     double stress(double strain) const { return (1.0 - damage(strain)) * modulus * strain; }
 
+    // its slope d(stress)/d(eps): E before the peak, the softening branch's after it
+    double stress_slope(double strain) const
+    {
+      if (!(strain > kappa0)) return modulus;
+      if (softening == SofteningLaw::LINEAR)
+        return strain >= scale ? 0.0 : -peak / (scale - kappa0);
+      return -stress(strain) / scale;
+    }
+
     // energy per unit volume dissipated by a particle whose history is kappa: the work of the
     // monotonic curve up to kappa less the elastic energy it gives back on unloading to zero
     double dissipated(double kappa) const

@@ -3,25 +3,29 @@
    This software is distributed under the GNU General Public License v2.
 ------------------------------------------------------------------------- */
 
-// Fixed orthogonal cracks (a smeared crack model after Rots 1988): the crack band's damage
-// acts across the planes of a frame fixed at a particle's first crack, the principal axes
-// of its effective stress then.  Across each plane of the frame the normal tension is
-// degraded by that plane's own damage, which the normal stress across it drives, so that a
-// second and a third crack can open across the other planes.  The shear on the frame's
-// planes is kept where they are closed, and kept by the retention factor beta where one of
-// them is open.  The rotating split of sph_damage.h takes the tensile principal part off
-// whatever its direction, and with it the shear that a stress with a tensile principal
-// value holds: a row of particles cracked across by a tension along it then lets go of the
-// shear across the rows above and below as well, as a crack along it would.
+// Fixed orthogonal cracks (a smeared crack model after Rots 1988): the crack band's law acts
+// across the planes of a frame fixed at a particle's first crack, the principal axes of its
+// effective stress then.  Each plane of the frame opens on the normal stress across it, by
+// a crack strain that the band's law and its own damage set, so that a second and a third
+// crack can open across the other planes; the openings are strains of their own, which take
+// off the effective stress the normal stress they relieve and the Poisson stress an opening
+// would otherwise pull across the other planes.  The shear on the frame's planes is kept
+// where they are shut, and kept by the retention factor beta where one of them is open.
+// The rotating split of sph_damage.h takes the tensile principal part off whatever its
+// direction, and with it the shear that a stress with a tensile principal value holds: a
+// row of particles cracked across by a tension along it then lets go of the shear across
+// the rows above and below as well, as a crack along it would.
 //
 // A particle's crack state, per atom: the frame's first two normals (n3 = n1 x n2) and the
-// damage across each of the three planes.  In 2D the frame's first two normals lie in the
-// plane and only they crack (a section represents cracks across its plane).
+// damage across each of the three planes, from which the openings follow.  The frame turns
+// with the material's spin.  In 2D the frame's first two normals lie in the plane and only
+// they crack (a section represents cracks across its plane).
 
 #ifndef LMP_SPH_SOIL_FIXED_CRACK_H
 #define LMP_SPH_SOIL_FIXED_CRACK_H
 
 #include "sph_damage.h"
+#include "sph_elastic.h"
 #include "sph_tensor.h"
 
 #include <cmath>
@@ -87,25 +91,132 @@ namespace SPHSoil {
     for (int k = 0; k < 3; k++) frame[PLANE_DAMAGE + k] = 0.0;
   }
 
-  // The stress a particle carries: in the frame, each open plane's normal stress times
-  // 1 - d of its plane; the shear between two planes times 1 - (1 - beta) d of the more
-  // damaged open one of the two (a closed plane carries shear in full); compression across
-  // a plane in full.
-  template <int DIM>
-  inline void degrade_fixed_cracks(const double effective[6], const double frame[],
-                                   double retention, double nominal[6])
+  // A fixed frame turns with the material: over a step its normals go to Q n, Q the step's
+  // rotation of the material's spin (spin_rotation of sph_elastic.h), as the effective
+  // stress goes to Q sigma Q^T in the Jaumann update, so that a crack stays across the same
+  // plane of the material when the body turns, and the split is objective.  The normals are
+  // made orthonormal again, against the drift of round-off over many steps.
+  inline void rotate_crack_frame(const double Q[3][3], double frame[])
   {
-    for (int c = 0; c < 6; c++) nominal[c] = effective[c];
     if (!frame_fixed(frame)) return;
-    double n[3][3], local[3][3];
-    frame_normals(frame, n);
+    double *a = frame + NORMAL1, *b = frame + NORMAL2;
+    double qa[3], qb[3];
+    for (int i = 0; i < 3; i++) {
+      qa[i] = Q[i][0] * a[0] + Q[i][1] * a[1] + Q[i][2] * a[2];
+      qb[i] = Q[i][0] * b[0] + Q[i][1] * b[1] + Q[i][2] * b[2];
+    }
+    const double inv_a = 1.0 / std::sqrt(qa[0] * qa[0] + qa[1] * qa[1] + qa[2] * qa[2]);
+    for (int i = 0; i < 3; i++) qa[i] *= inv_a;
+    const double along = qa[0] * qb[0] + qa[1] * qb[1] + qa[2] * qb[2];
+    for (int i = 0; i < 3; i++) qb[i] -= along * qa[i];
+    const double inv_b = 1.0 / std::sqrt(qb[0] * qb[0] + qb[1] * qb[1] + qb[2] * qb[2]);
+    for (int i = 0; i < 3; i++) {
+      a[i] = qa[i];
+      b[i] = qb[i] * inv_b;
+    }
+  }
+
+  // The planes' elasticity: the intact skeleton's Lame modulus lambda and P-wave modulus
+  // M = lambda + 2 G couple the crack openings to the stress in the frame, and E sets the
+  // secant of the band's law.
+  struct CrackedElasticity {
+    double lambda = 0.0, p_wave = 1.0, youngs = 1.0;
+    CrackedElasticity() = default;
+    explicit CrackedElasticity(const ElasticMaterial &m) :
+        lambda(m.bulk_modulus() - 2.0 / 3.0 * m.shear_modulus()), p_wave(m.p_wave_modulus()),
+        youngs(m.youngs_modulus)
+    {
+    }
+  };
+
+  // The cracks as strains (Rots 1988): the strain is the skeleton's elastic strain plus an
+  // opening strain e_k n_k n_k across each open plane, so that in the frame the carried
+  // stress is sigma = C (eps - eps_crack):
+  //   sigma_ll = sigma_eff_ll - lambda sum_k e_k - 2 G e_l,
+  // sigma_eff = C eps the effective stress.  A crack's opening does not pull the skeleton's
+  // other planes along by the Poisson coupling, as a damaged effective stress would: across
+  // a fully open plane a body strained along its normal carries nothing at all.  A plane of
+  // damage d has opened along the band's law as a bar in uniaxial tension does: at history
+  // kappa it carries s = (1 - d) E kappa at the opening e = d kappa, so that it unloads and
+  // reloads on the secant sigma_kk = k e, k = (1 - d) E / d, and a band of width l_c takes
+  // G_f per unit crack area whatever its frame holds.
+  inline double crack_secant(const CrackedElasticity &m, double d)
+  {
+    return d >= 1.0 ? 0.0 : (1.0 - d) * m.youngs / d;
+  }
+
+  // the opening of a plane of damage d > 0 on its secant, A its normal stress were it shut:
+  // A - M e = k e, and shut (e = 0) under compression
+  inline double secant_opening(const CrackedElasticity &m, double d, double shut_stress)
+  {
+    return shut_stress > 0.0 ? shut_stress / (m.p_wave + crack_secant(m, d)) : 0.0;
+  }
+
+  // the plane's normal stress were it shut, the other planes' openings e: sigma_eff_kk less
+  // the Poisson share of their openings
+  inline double shut_normal_stress(const CrackedElasticity &m, const double local[3][3],
+                                   const double e[3], int k)
+  {
+    return local[k][k] - m.lambda * (e[0] + e[1] + e[2] - e[k]);
+  }
+
+  // the frame's components of the effective stress
+  inline void frame_stress(const double effective[6], const double n[3][3], double local[3][3])
+  {
     for (int a = 0; a < 3; a++)
       for (int b = a; b < 3; b++)
         local[a][b] = local[b][a] = frame_component(effective, n[a], n[b]);
+  }
+
+  // Openings couple the planes only through lambda < M: a sweep over the planes at a time
+  // (projected Gauss-Seidel: an opening is never negative) converges by lambda / M =
+  // nu / (1 - nu) or faster per sweep.
+  constexpr int CRACK_SWEEPS = 60;
+  inline bool openings_settled(double change, double scale)
+  {
+    return !(change > 1e-15 * scale);
+  }
+
+  // the planes' openings on their secants, for the damages of the frame
+  template <int DIM>
+  inline void secant_openings(const CrackedElasticity &m, const double local[3][3],
+                              const double frame[], double e[3])
+  {
+    e[0] = e[1] = e[2] = 0.0;
+    const double *d = frame + PLANE_DAMAGE;
+    const double scale = std::fabs(local[0][0]) + std::fabs(local[1][1]) + std::fabs(local[2][2]);
+    for (int sweep = 0; sweep < CRACK_SWEEPS; sweep++) {
+      double change = 0.0;
+      for (int k = 0; k < DIM; k++) {
+        if (!(d[k] > 0.0)) continue;
+        const double opened = secant_opening(m, d[k], shut_normal_stress(m, local, e, k));
+        change = std::fmax(change, std::fabs(opened - e[k]));
+        e[k] = opened;
+      }
+      if (openings_settled(change * m.p_wave, scale)) break;
+    }
+  }
+
+  // The stress a particle carries, in the frame: the openings' strains taken off the
+  // effective stress (above); the shear between two planes times 1 - (1 - beta) d of the
+  // more damaged open one of the two (beta, the retention, the share of shear an open
+  // crack keeps), in full between planes shut or intact.
+  template <int DIM>
+  inline void degrade_fixed_cracks(const double effective[6], const double frame[],
+                                   double retention, const CrackedElasticity &m, double nominal[6])
+  {
+    for (int c = 0; c < 6; c++) nominal[c] = effective[c];
+    if (!frame_fixed(frame)) return;
+    double n[3][3], local[3][3], e[3];
+    frame_normals(frame, n);
+    frame_stress(effective, n, local);
+    secant_openings<DIM>(m, local, frame, e);
+    const double opened = e[0] + e[1] + e[2];
     double open[3];
-    for (int k = 0; k < 3; k++)
-      open[k] = k < DIM && local[k][k] > 0.0 ? frame[PLANE_DAMAGE + k] : 0.0;
-    for (int k = 0; k < 3; k++) local[k][k] *= 1.0 - open[k];
+    for (int k = 0; k < 3; k++) {
+      local[k][k] -= m.lambda * opened + (m.p_wave - m.lambda) * e[k];
+      open[k] = e[k] > 0.0 ? frame[PLANE_DAMAGE + k] : 0.0;
+    }
     for (int a = 0; a < 3; a++)
       for (int b = a + 1; b < 3; b++) {
         const double loss = open[a] > open[b] ? open[a] : open[b];
@@ -122,6 +233,67 @@ namespace SPHSoil {
     }
   }
 
+  // The history at which a plane, its normal stress A were it shut, sits on the band's
+  // law: A - M e(kappa) = s(kappa), with e = kappa - s / E the opening, that is
+  // g(kappa) = A - M kappa + (M / E - 1) s(kappa) = 0, from the history kappa_0 reached
+  // (g(kappa_0) > 0).  g falls strictly (s falls past the peak), so Newton's steps kept
+  // inside the bracket [kappa_0, (A + (M / E - 1) sigma_t) / M], where g <= 0, find it.
+  inline double loaded_history(const CrackBand &band, const CrackedElasticity &m, double shut,
+                               double reached)
+  {
+    const double excess = m.p_wave / m.youngs - 1.0;
+    auto g = [&](double kappa) {
+      return shut - m.p_wave * kappa + excess * band.stress(kappa);
+    };
+    double lo = reached, hi = (shut + excess * band.strength()) / m.p_wave;
+    double kappa = lo;
+    for (int iteration = 0; iteration < 100; iteration++) {
+      const double value = g(kappa);
+      if (value > 0.0)
+        lo = kappa;
+      else
+        hi = kappa;
+      const double slope = -m.p_wave + excess * band.stress_slope(kappa);
+      double next = kappa - value / slope;
+      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+      if (std::fabs(next - kappa) <= 1e-15 * kappa || hi - lo <= 1e-15 * hi) return next;
+      kappa = next;
+    }
+    return kappa;
+  }
+
+  // one plane's step: the opening it takes, its damage, and the damage its stress calls for
+  struct PlaneStep {
+    double opening, damage, target;
+  };
+
+  // A plane of damage d at the step's start, its normal stress A were it shut: shut under
+  // compression; on its secant while that stays inside the band's law (an intact plane:
+  // below the strength); else loaded along the law, its damage bounded by max_increment a
+  // step past the damage at which it carries its strength (rate_bounded of sph_damage.h).
+  inline PlaneStep load_plane(const CrackBand &band, const CrackedElasticity &m, double shut,
+                              double d, double max_increment)
+  {
+    if (!(shut > 0.0)) return {0.0, d, d};
+    if (d > 0.0) {
+      const double opened = secant_opening(m, d, shut);
+      if (d >= 1.0 || shut - m.p_wave * opened <= band.stress(band.history(d)))
+        return {opened, d, d};
+    } else if (shut <= band.strength()) {
+      return {0.0, 0.0, 0.0};
+    }
+    const double target = std::fmax(d, band.damage(loaded_history(band, m, shut, band.history(d))));
+    double reached = target;
+    if (still_cracking(target, d, max_increment)) {
+      // the damage whose secant carries the strength: k = sigma_t M / (A - sigma_t)
+      const double excess = shut - band.strength();
+      const double at_strength =
+          m.youngs * excess / (m.youngs * excess + band.strength() * m.p_wave);
+      reached = rate_bounded(d, target, max_increment, at_strength);
+    }
+    return {secant_opening(m, reached, shut), reached, target};
+  }
+
   // one step of softening of all the planes: the largest damage reached, and whether any
   // plane still cracks (its damage more than one step's growth behind its target)
   struct FixedCrackStep {
@@ -131,26 +303,42 @@ namespace SPHSoil {
 
   // After the effective stress was advanced: an intact particle cracks as under the
   // rotating split, on its largest principal stress, and fixes its frame there; from then
-  // on each plane softens on the normal stress across it.
+  // on each plane opens and softens on its own normal stress, the planes' openings found
+  // together (above).  target: the damage each plane's stress calls for.
   template <int DIM>
-  inline FixedCrackStep soften_fixed_cracks(const CrackBand &band, const double effective[6],
-                                            double frame[], double max_increment)
+  inline FixedCrackStep soften_planes(const CrackBand &band, const CrackedElasticity &m,
+                                      const double effective[6], double frame[],
+                                      double max_increment, double target[3])
   {
+    target[0] = target[1] = target[2] = 0.0;
     if (!frame_fixed(frame)) {
       if (!(soften_step<DIM>(band, effective, 0.0, max_increment).damage > 0.0))
         return {0.0, false};
       fix_crack_frame<DIM>(effective, frame);
     }
-    double n[3][3];
+    double n[3][3], local[3][3];
     frame_normals(frame, n);
-    bool cracking = false;
-    for (int k = 0; k < DIM; k++) {
-      double &d = frame[PLANE_DAMAGE + k];
-      const SofteningStep step =
-          soften_on(band, frame_component(effective, n[k], n[k]), d, max_increment);
-      if (still_cracking(step.target, step.damage, max_increment)) cracking = true;
-      d = step.damage;
+    frame_stress(effective, n, local);
+    double *d = frame + PLANE_DAMAGE;
+    const double start[3] = {d[0], d[1], d[2]};
+    for (int k = 0; k < 3; k++) target[k] = start[k];
+    double e[3] = {0.0, 0.0, 0.0};
+    const double scale = std::fabs(local[0][0]) + std::fabs(local[1][1]) + std::fabs(local[2][2]);
+    for (int sweep = 0; sweep < CRACK_SWEEPS; sweep++) {
+      double change = 0.0;
+      for (int k = 0; k < DIM; k++) {
+        const PlaneStep step =
+            load_plane(band, m, shut_normal_stress(m, local, e, k), start[k], max_increment);
+        change = std::fmax(change, std::fabs(step.opening - e[k]));
+        e[k] = step.opening;
+        d[k] = step.damage;
+        target[k] = step.target;
+      }
+      if (openings_settled(change * m.p_wave, scale)) break;
     }
+    bool cracking = false;
+    for (int k = 0; k < DIM; k++)
+      if (still_cracking(target[k], d[k], max_increment)) cracking = true;
     // the two principal solvers may part in round-off at the strength: a frame whose planes
     // all stayed intact is no frame
     if (!frame_fixed(frame))
@@ -158,25 +346,28 @@ namespace SPHSoil {
     return {largest_plane_damage(frame), cracking};
   }
 
-  // Whether a particle still cracks: the damage of one of its planes more than one step's
-  // growth behind what the plane's normal stress calls for (an intact particle: its largest
-  // principal stress), without advancing anything.
   template <int DIM>
-  inline bool fixed_cracks_lag(const CrackBand &band, const double effective[6],
-                               const double frame[], double max_increment)
+  inline FixedCrackStep soften_fixed_cracks(const CrackBand &band, const CrackedElasticity &m,
+                                            const double effective[6], double frame[],
+                                            double max_increment)
   {
-    if (!frame_fixed(frame)) {
-      const SofteningStep first = soften_step<DIM>(band, effective, 0.0, HUGE_VAL);
-      return still_cracking(first.target, 0.0, max_increment);
-    }
-    double n[3][3];
-    frame_normals(frame, n);
-    for (int k = 0; k < DIM; k++) {
-      const double d = frame[PLANE_DAMAGE + k];
-      const SofteningStep step =
-          soften_on(band, frame_component(effective, n[k], n[k]), d, HUGE_VAL);
-      if (still_cracking(step.target, d, max_increment)) return true;
-    }
+    double target[3];
+    return soften_planes<DIM>(band, m, effective, frame, max_increment, target);
+  }
+
+  // Whether a particle still cracks: the damage of one of its planes more than one step's
+  // growth behind what the planes' stresses call for, without advancing anything (the
+  // targets of a step taken on a copy of the frame).
+  template <int DIM>
+  inline bool fixed_cracks_lag(const CrackBand &band, const CrackedElasticity &m,
+                               const double effective[6], const double frame[],
+                               double max_increment)
+  {
+    double copy[CRACK_FRAME_SIZE], target[3];
+    for (int k = 0; k < CRACK_FRAME_SIZE; k++) copy[k] = frame[k];
+    soften_planes<DIM>(band, m, effective, copy, max_increment, target);
+    for (int k = 0; k < DIM; k++)
+      if (still_cracking(target[k], frame[PLANE_DAMAGE + k], max_increment)) return true;
     return false;
   }
 

@@ -2,6 +2,7 @@
 a bar pulled apart at three resolutions, the paper's brittle rule whose energy scales with
 the particle spacing, and cracks that cut the pair interactions."""
 
+import itertools
 import os
 import sys
 
@@ -181,6 +182,25 @@ def test_broken_bar_pulled_on_dissipates_nothing_more(lmp_run):
     assert band[-1] - band[half] == pytest.approx(0.0, abs=0.005 * G_F)
 
 
+def test_fixed_split_dissipates_the_fracture_energy(lmp_run):
+    """Under split fixed the bar's crack fixes its frame on the pull's axis and opens across
+    it by the band's law, whatever the lateral constraint: the fix's own account, summed over
+    the planes of each frame, is G_f per crack area (within 2 %; an account that missed a
+    plane, or counted one twice, would not be, nor was it while the split damaged the
+    effective stress: 1.052 G_f, its Poisson tension cracking 16 second planes). The grips'
+    balance holds that and the artificial viscosity's share of the waves the crack sends
+    out, which is positive: 1.049 G_f at dx = 1 mm (1.031 with the viscosity off)."""
+    r = pull(lmp_run, 1e-3, split="fixed")
+    t = r["t"]
+    print(f"split fixed: peak {t['v_sigma'].max():.1f} Pa, dissipated {r['dissipated'] / G_F:.3f} "
+          f"G_f, the fix's account {r['model'] / G_F:.3f} G_f, kinetic/work {r['kinetic']:.2e}")
+    assert t["v_sigma"].max() == pytest.approx(WEAK, rel=0.01)
+    assert abs(t["v_sigma"][-1]) < 0.05 * WEAK, "the bar is not broken"
+    assert r["kinetic"] < 0.01
+    assert r["model"] == pytest.approx(G_F, rel=0.02)
+    assert r["model"] < r["dissipated"] < 1.1 * G_F
+
+
 # --- cracks that cut pairs: a cracked layer in a stressed block, forces from one pass ----
 
 CRACKED_BLOCK = """
@@ -347,10 +367,37 @@ run             200
 """
 
 
-def carried_by_fixed_cracks(effective, frames, retention):
+def crack_openings(local, damage, lame, p_wave, youngs):
+    """The openings e_k >= 0 across the cracked planes of a frame, from the complementarity
+    that doc/fix_sph_damage.rst states: an open plane (e_k > 0) carries its secant's
+    (1 - d) E / d e_k, which equals sigma_eff_kk - lambda sum e - 2 G e_k; a shut one (e_k = 0)
+    carries no tension. Solved by trying every set of open planes with a linear solve, not
+    by the package's sweeps."""
+    cracked = [k for k in range(3) if damage[k] > 0.0]
+    for count in range(len(cracked), -1, -1):
+        for subset in itertools.combinations(cracked, count):
+            e = np.zeros(3)
+            if subset:
+                a = np.full((count, count), lame)
+                for i, k in enumerate(subset):
+                    secant = 0.0 if damage[k] >= 1.0 else (1.0 - damage[k]) * youngs / damage[k]
+                    a[i, i] = p_wave + secant
+                e[list(subset)] = np.linalg.solve(a, [local[k, k] for k in subset])
+            if np.any(e < 0.0):
+                continue
+            shut = [k for k in cracked if k not in subset]
+            if all(local[k, k] - lame * e.sum() <= 0.0 for k in shut):
+                return e
+    raise AssertionError("no set of open planes satisfies the complementarity")
+
+
+def carried_by_fixed_cracks(effective, frames, retention, dim=3, youngs=4e6, poisson=0.2):
     """The carried stress of doc/fix_sph_damage.rst's split fixed, written apart from the
-    package: per atom, the effective stress in the frame (n1, n2, n1 x n2), each open plane's
-    normal stress times 1 - d, shear times 1 - (1 - beta) max(d_open), back to the lab."""
+    package: per atom, the effective stress in the frame (n1, n2, n1 x n2), the openings'
+    strains taken off it (sigma_ll - lambda sum e - 2 G e_l), the shear between two planes
+    times 1 - (1 - beta) max(d) of the open ones, back to the lab."""
+    lame = youngs * poisson / ((1 + poisson) * (1 - 2 * poisson))
+    shear = youngs / (2 * (1 + poisson))
     out = np.empty_like(effective)
     for a, (s, f) in enumerate(zip(effective, frames)):
         if not np.any(f[6:9] > 0.0):    # no crack yet: no frame
@@ -359,10 +406,13 @@ def carried_by_fixed_cracks(effective, frames, retention):
         sigma = np.array([[s[0], s[3], s[4]], [s[3], s[1], s[5]], [s[4], s[5], s[2]]])
         n = np.array([f[0:3], f[3:6], np.cross(f[0:3], f[3:6])])
         local = n @ sigma @ n.T
-        d_open = np.where(np.diag(local) > 0.0, f[6:9], 0.0)
+        damage = np.where(np.arange(3) < dim, f[6:9], 0.0)
+        e = crack_openings(local, damage, lame, lame + 2 * shear, youngs)
+        d_open = np.where(e > 0.0, damage, 0.0)
         keep = 1.0 - (1.0 - retention) * np.maximum.outer(d_open, d_open)
-        np.fill_diagonal(keep, 1.0 - d_open)
-        carried = n.T @ (local * keep) @ n
+        carried = local * keep
+        carried[np.diag_indices(3)] = np.diag(local) - lame * e.sum() - 2 * shear * e
+        carried = n.T @ carried @ n
         out[a] = [carried[0, 0], carried[1, 1], carried[2, 2], carried[0, 1], carried[0, 2],
                   carried[1, 2]]
     return out

@@ -1,8 +1,11 @@
-// Unit tests of the fixed orthogonal cracks (sph_fixed_crack.h): the carried stress against
-// the rotating split and against the frame's own components, its closed and open cracks,
-// the shear retention, rotation, and the softening of each plane on its own normal stress.
+// Unit tests of the fixed orthogonal cracks (sph_fixed_crack.h): a plane pulled in uniaxial
+// tension follows the band's law, the openings as strains against a strain-space reference,
+// an open crack across a stretch carries nothing, closed cracks, the shear retention,
+// rotation, the frame turned by the material's spin, and the softening of each plane on its
+// own normal stress.
 
 #include "sph_damage.h"
+#include "sph_elastic.h"
 #include "sph_fixed_crack.h"
 #include "test_helpers.h"
 
@@ -13,9 +16,39 @@
 using namespace LAMMPS_NS::SPHSoil;
 using sph_soil_test::rotated_diagonal;
 using sph_soil_test::rotation;
+using sph_soil_test::spin_gradient;
 
 namespace {
-constexpr double E = 4.0e6, SIGMA_T = 4.0e3;    // the paper's soil
+constexpr double E = 4.0e6, NU = 0.2, SIGMA_T = 4.0e3;    // the paper's soil
+const ElasticMaterial soil{E, NU, 1330.0};
+const CrackedElasticity planes(soil);
+const double LAME = E * NU / ((1.0 + NU) * (1.0 - 2.0 * NU)), MU = E / (2.0 * (1.0 + NU));
+
+// the stress of a strain given by its frame components: R (lambda tr(eps) I + 2 mu eps) R^T
+void stress_of_strain(const double R[3][3], const double strain[3][3], double s[6])
+{
+  const double tr = strain[0][0] + strain[1][1] + strain[2][2];
+  double local[3][3];
+  for (int a = 0; a < 3; a++)
+    for (int b = 0; b < 3; b++) local[a][b] = 2.0 * MU * strain[a][b] + (a == b ? LAME * tr : 0.0);
+  constexpr int row[6] = {0, 1, 2, 0, 0, 1}, col[6] = {0, 1, 2, 1, 2, 2};
+  for (int c = 0; c < 6; c++) {
+    s[c] = 0.0;
+    for (int a = 0; a < 3; a++)
+      for (int b = 0; b < 3; b++) s[c] += local[a][b] * R[row[c]][a] * R[col[c]][b];
+  }
+}
+
+// the linear law's history on its softening branch for a plane whose normal stress were it
+// shut is A, written out: A - M kappa + (M / E - 1) sigma_t (kappa_f - kappa) / (kappa_f -
+// kappa_0) = 0, kappa_0 = sigma_t / E, kappa_f = 2 G_f / (l_c sigma_t)
+double linear_history(double shut, double fracture_energy, double band_width)
+{
+  const double M = LAME + 2.0 * MU, kappa0 = SIGMA_T / E;
+  const double kappaf = 2.0 * fracture_energy / band_width / SIGMA_T;
+  const double slope = (M / E - 1.0) * SIGMA_T / (kappaf - kappa0);
+  return (shut + slope * kappaf) / (M + slope);
+}
 
 // a frame of the columns of R, with the given damages
 void frame_of(const double R[3][3], double d1, double d2, double d3, double frame[])
@@ -43,63 +76,105 @@ double largest_abs(const double s[6])
 }
 }    // namespace
 
-// Where the frame is the stress's own principal frame and every tensile plane has the same
-// damage, there is no shear to keep: the fixed split is the rotating one.
-TEST(FixedCrack, PrincipalFrameEqualsTheRotatingSplit)
+// A plane pulled in uniaxial tension across it (its other planes free of stress) follows
+// the band's law: the stress it carries at strain eps along its normal is the law's
+// (1 - d(eps)) E eps, through the peak and the softening to nothing, and its damage the
+// law's d(eps), whatever the frame's tilt.  The lateral strain that leaves the other planes
+// free is found here by bisection; a damaged effective stress would carry across them the
+// Poisson stress of the opening, and the plane would not follow the law.
+TEST(FixedCrack, UniaxialTensionFollowsTheBandsLaw)
 {
+  const CrackBand band(SofteningLaw::LINEAR, E, SIGMA_T, 0.02, 1e-3);
   const double axis[3] = {0.3, -1.0, 0.7};
   double R[3][3];
   rotation(axis, 0.83, R);
-  const double lambda[3] = {9e3, 2e3, -5e3};
-  double effective[6], frame[CRACK_FRAME_SIZE], fixed[6], rotating[6];
-  rotated_diagonal(lambda, R, effective);
-  for (const double d : {0.2, 0.7, 1.0}) {
-    frame_of(R, d, d, d, frame);
-    for (const double beta : {0.0, 0.4, 1.0}) {
-      degrade_fixed_cracks<3>(effective, frame, beta, fixed);
-      degrade_tension<3>(effective, d, rotating);
-      for (int c = 0; c < 6; c++) EXPECT_NEAR(fixed[c], rotating[c], 1e-9 * 9e3) << d << " " << c;
+  double frame[CRACK_FRAME_SIZE] = {0.0};
+  for (int step = 1; step <= 120; step++) {
+    const double strain = 1e-4 * step;    // to 1.2 %, past the law's kappa_f = 1 %
+    double lo = -strain, hi = 0.0, trial[CRACK_FRAME_SIZE], nominal[6], effective[6];
+    for (int bisection = 0; bisection < 200; bisection++) {
+      const double lateral = 0.5 * (lo + hi);
+      const double eps[3][3] = {{strain, 0.0, 0.0}, {0.0, lateral, 0.0}, {0.0, 0.0, lateral}};
+      stress_of_strain(R, eps, effective);
+      for (int k = 0; k < CRACK_FRAME_SIZE; k++) trial[k] = frame[k];
+      soften_fixed_cracks<3>(band, planes, effective, trial, HUGE_VAL);
+      degrade_fixed_cracks<3>(effective, trial, 0.0, planes, nominal);
+      // the lateral stress grows with the lateral strain
+      if (component(nominal, R, 1, 1) > 0.0)
+        hi = lateral;
+      else
+        lo = lateral;
     }
+    for (int k = 0; k < CRACK_FRAME_SIZE; k++) frame[k] = trial[k];
+    EXPECT_NEAR(component(nominal, R, 0, 0), band.stress(strain), 1e-6 * SIGMA_T) << strain;
+    EXPECT_NEAR(component(nominal, R, 2, 2), 0.0, 1e-6 * SIGMA_T) << strain;
+    EXPECT_NEAR(largest_plane_damage(frame), band.damage(strain), 1e-9) << strain;
   }
+  EXPECT_NEAR(largest_plane_damage(frame), 1.0, 1e-12);
 }
 
-// In the frame: the open plane's normal stress times 1 - d, its shear times
-// 1 - (1 - beta) d, everything else as it was.
-TEST(FixedCrack, OpenPlaneLosesItsTensionAndShearByTheRetention)
+// The openings as strains: a plane of damage d opened by e carries C (eps - e n1 n1) with e
+// the opening at which that stress across it is the secant's k e, k = (1 - d) E / d; checked
+// against that strain-space statement with e found by bisection.  The shear between the
+// open plane and the others keeps 1 - (1 - beta) d of itself, the rest is as it was.
+TEST(FixedCrack, OpeningIsAStrainOfItsOwn)
 {
   const double axis[3] = {1.0, 2.0, -0.5};
   double R[3][3];
   rotation(axis, 0.4, R);
-  // a stress given by its frame components: tension 6 kPa across plane 1, compression
-  // across plane 2, shear on every pair of planes
-  const double local[3][3] = {{6e3, 1.5e3, -0.8e3}, {1.5e3, -2e3, 0.6e3}, {-0.8e3, 0.6e3, 1e3}};
+  const double strain[3][3] = {
+      {1.6e-3, 0.4e-3, -0.2e-3}, {0.4e-3, -0.3e-3, 0.15e-3}, {-0.2e-3, 0.15e-3, 0.5e-3}};
   double effective[6];
-  constexpr int row[6] = {0, 1, 2, 0, 0, 1}, col[6] = {0, 1, 2, 1, 2, 2};
-  for (int c = 0; c < 6; c++) {
-    effective[c] = 0.0;
+  stress_of_strain(R, strain, effective);
+  for (const double d : {0.3, 0.6, 0.95}) {
+    const double beta = 0.25;
+    double frame[CRACK_FRAME_SIZE], nominal[6];
+    frame_of(R, d, 0.0, 0.0, frame);
+    degrade_fixed_cracks<3>(effective, frame, beta, planes, nominal);
+    const double k = (1.0 - d) * E / d;
+    double lo = 0.0, hi = strain[0][0];
+    for (int bisection = 0; bisection < 200; bisection++) {
+      const double e = 0.5 * (lo + hi);
+      const double across = LAME * (strain[0][0] - e + strain[1][1] + strain[2][2]) +
+          2.0 * MU * (strain[0][0] - e);
+      (across > k * e ? lo : hi) = e;
+    }
+    const double e = 0.5 * (lo + hi);
+    double elastic[3][3];
     for (int a = 0; a < 3; a++)
-      for (int b = 0; b < 3; b++) effective[c] += local[a][b] * R[row[c]][a] * R[col[c]][b];
+      for (int b = 0; b < 3; b++) elastic[a][b] = strain[a][b] - (a == 0 && b == 0 ? e : 0.0);
+    double expected[6];
+    stress_of_strain(R, elastic, expected);
+    const double keep = 1.0 - (1.0 - beta) * d;
+    for (int a = 0; a < 3; a++)
+      for (int b = a; b < 3; b++) {
+        const double factor = a == 0 && b > 0 ? keep : 1.0;
+        EXPECT_NEAR(component(nominal, R, a, b), factor * component(expected, R, a, b),
+                    1e-9 * SIGMA_T)
+            << d << " " << a << b;
+      }
+    EXPECT_NEAR(component(nominal, R, 0, 0), k * e, 1e-9 * SIGMA_T);
   }
-  const double d = 0.6, beta = 0.25;
-  double frame[CRACK_FRAME_SIZE], nominal[6];
-  frame_of(R, d, 0.0, 0.0, frame);
-  degrade_fixed_cracks<3>(effective, frame, beta, nominal);
-  const double keep = 1.0 - (1.0 - beta) * d;
-  EXPECT_NEAR(component(nominal, R, 0, 0), (1.0 - d) * 6e3, 1e-9);
-  EXPECT_NEAR(component(nominal, R, 0, 1), keep * 1.5e3, 1e-9);
-  EXPECT_NEAR(component(nominal, R, 0, 2), keep * -0.8e3, 1e-9);
-  EXPECT_NEAR(component(nominal, R, 1, 1), -2e3, 1e-9);
-  EXPECT_NEAR(component(nominal, R, 1, 2), 0.6e3, 1e-9);
-  EXPECT_NEAR(component(nominal, R, 2, 2), 1e3, 1e-9);
-  // full retention keeps all of the shear, none keeps 1 - d of it
+}
+
+// A fully open crack across a stretch along its normal carries nothing at all, shear or
+// normal: the body is cut.  (The effective stress's share pulled across the other planes by
+// the Poisson coupling, lambda eps, is the opening's, not the skeleton's.)  Under full
+// retention its shear stays; under none it goes.
+TEST(FixedCrack, OpenCrackAcrossAStretchCarriesNothing)
+{
+  const double axis[3] = {0.2, 0.5, 1.0};
+  double R[3][3];
+  rotation(axis, 1.1, R);
+  const double stretch[3][3] = {{0.02, 1e-4, 0.0}, {1e-4, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+  double effective[6], frame[CRACK_FRAME_SIZE], nominal[6];
+  stress_of_strain(R, stretch, effective);
   frame_of(R, 1.0, 0.0, 0.0, frame);
-  degrade_fixed_cracks<3>(effective, frame, 1.0, nominal);
-  EXPECT_NEAR(component(nominal, R, 0, 0), 0.0, 1e-9);
-  EXPECT_NEAR(component(nominal, R, 0, 1), 1.5e3, 1e-9);
-  degrade_fixed_cracks<3>(effective, frame, 0.0, nominal);
-  EXPECT_NEAR(component(nominal, R, 0, 1), 0.0, 1e-9);
-  EXPECT_NEAR(component(nominal, R, 0, 2), 0.0, 1e-9);
-  EXPECT_NEAR(component(nominal, R, 1, 2), 0.6e3, 1e-9);
+  degrade_fixed_cracks<3>(effective, frame, 0.0, planes, nominal);
+  for (int c = 0; c < 6; c++) EXPECT_NEAR(nominal[c], 0.0, 1e-9 * largest_abs(effective)) << c;
+  degrade_fixed_cracks<3>(effective, frame, 1.0, planes, nominal);
+  EXPECT_NEAR(component(nominal, R, 0, 1), 2.0 * MU * 1e-4, 1e-9 * largest_abs(effective));
+  EXPECT_NEAR(component(nominal, R, 1, 1), 0.0, 1e-9 * largest_abs(effective));
 }
 
 // A crack pressed shut carries its compression and its shear in full, however damaged.
@@ -114,7 +189,7 @@ TEST(FixedCrack, ClosedCrackCarriesEverything)
   ASSERT_GT(std::fabs(component(effective, R, 0, 1)), 100.0);
   double frame[CRACK_FRAME_SIZE], nominal[6];
   frame_of(R, 1.0, 0.0, 0.0, frame);
-  degrade_fixed_cracks<3>(effective, frame, 0.0, nominal);
+  degrade_fixed_cracks<3>(effective, frame, 0.0, planes, nominal);
   for (int c = 0; c < 6; c++) EXPECT_NEAR(nominal[c], effective[c], 1e-9) << c;
 }
 
@@ -130,7 +205,7 @@ TEST(FixedCrack, RotatesWithTheFrame)
   const double effective[6] = {5e3, -1e3, 2e3, 1.2e3, -0.7e3, 0.4e3};
   double frame[CRACK_FRAME_SIZE], nominal[6];
   frame_of(R, 0.8, 0.3, 0.0, frame);
-  degrade_fixed_cracks<3>(effective, frame, 0.5, nominal);
+  degrade_fixed_cracks<3>(effective, frame, 0.5, planes, nominal);
 
   // Q s Q^T and the frame Q R
   auto turn = [&](const double s[6], double out[6]) {
@@ -155,20 +230,100 @@ TEST(FixedCrack, RotatesWithTheFrame)
   turn(effective, turned_effective);
   turn(nominal, turned_nominal);
   frame_of(QR, 0.8, 0.3, 0.0, frame_turned);
-  degrade_fixed_cracks<3>(turned_effective, frame_turned, 0.5, nominal_turned);
+  degrade_fixed_cracks<3>(turned_effective, frame_turned, 0.5, planes, nominal_turned);
   for (int c = 0; c < 6; c++) EXPECT_NEAR(nominal_turned[c], turned_nominal[c], 1e-9 * 5e3) << c;
 }
 
-// The first crack fixes the frame on the principal axes; each plane then softens on its own
+// A cracked particle spun rigidly: its effective stress turns by the Jaumann update and its
+// frame by the same step's rotation, so that after a quarter turn it carries its first
+// carried stress turned by a quarter turn (a frame left where it was would now see the
+// turned tension as a shear and a tension across its closed planes), and its normals stay
+// orthonormal and turned by the rotation's exact angle, 2 atan(w dt / 2) a step.
+TEST(FixedCrack, FrameTurnsWithTheMaterialsSpin)
+{
+  const double axis[3] = {0.3, -0.5, 0.8}, axis_norm = std::sqrt(0.09 + 0.25 + 0.64);
+  const double n[3] = {axis[0] / axis_norm, axis[1] / axis_norm, axis[2] / axis_norm};
+  double R0[3][3];
+  rotation(axis, 0.4, R0);
+  double R[3][3];
+  const double tilt[3] = {1.0, 2.0, -0.5};
+  rotation(tilt, 0.9, R);
+  const double lambda[3] = {6e3, 1e3, -2e3};
+  double effective[6], frame[CRACK_FRAME_SIZE], carried[6];
+  rotated_diagonal(lambda, R0, effective);
+  frame_of(R, 0.6, 0.2, 0.0, frame);    // a frame at an angle to the principal axes
+  degrade_fixed_cracks<3>(effective, frame, 0.3, planes, carried);
+
+  const double omega = 5.0, pi = 3.14159265358979323846;
+  const int steps = 2000;
+  const double dt = 0.5 * pi / omega / steps;
+  double L[3][3], Q[3][3];
+  spin_gradient(n, omega, L);
+  spin_rotation(L, dt, Q);
+  for (int k = 0; k < steps; k++) {
+    jaumann_hooke_update(L, dt, soil.bulk_modulus(), soil.shear_modulus(), 1.0, effective);
+    rotate_crack_frame(Q, frame);
+  }
+  const double turned = steps * 2.0 * std::atan(0.5 * omega * dt);
+  double Rt[3][3];
+  rotation(axis, turned, Rt);
+  for (int k = 0; k < 3; k++) {
+    double expected1 = 0.0, expected2 = 0.0;
+    for (int a = 0; a < 3; a++) {
+      expected1 += Rt[k][a] * R[a][0];
+      expected2 += Rt[k][a] * R[a][1];
+    }
+    EXPECT_NEAR(frame[NORMAL1 + k], expected1, 1e-12) << k;
+    EXPECT_NEAR(frame[NORMAL2 + k], expected2, 1e-12) << k;
+  }
+  for (int k = 0; k < 3; k++) EXPECT_EQ(frame[PLANE_DAMAGE + k], k == 0 ? 0.6 : k == 1 ? 0.2 : 0.0);
+
+  double carried_now[6], m[3][3], Rm[3][3];
+  degrade_fixed_cracks<3>(effective, frame, 0.3, planes, carried_now);
+  to_matrix(carried, m);
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) Rm[i][j] = Rt[i][0] * m[0][j] + Rt[i][1] * m[1][j] + Rt[i][2] * m[2][j];
+  const int row[6] = {0, 1, 2, 0, 0, 1}, col[6] = {0, 1, 2, 1, 2, 2};
+  for (int c = 0; c < 6; c++) {
+    const int i = row[c], j = col[c];
+    const double expected = Rm[i][0] * Rt[j][0] + Rm[i][1] * Rt[j][1] + Rm[i][2] * Rt[j][2];
+    EXPECT_NEAR(carried_now[c], expected, 1e-9 * 6e3) << c;
+  }
+}
+
+// A frame not yet fixed stays empty under any spin, and a plane-strain spin (about z) keeps
+// a 2D frame in the plane to the last bit.
+TEST(FixedCrack, SpinLeavesAnEmptyFrameAndThePlane)
+{
+  const double z[3] = {0.0, 0.0, 1.0};
+  double L[3][3], Q[3][3];
+  spin_gradient(z, 40.0, L);
+  spin_rotation(L, 1e-3, Q);
+  double empty[CRACK_FRAME_SIZE] = {};
+  rotate_crack_frame(Q, empty);
+  for (int k = 0; k < CRACK_FRAME_SIZE; k++) EXPECT_EQ(empty[k], 0.0) << k;
+
+  const double in_plane[6] = {5e3, 1e3, 2e3, 1.5e3, 0.0, 0.0};
+  double frame[CRACK_FRAME_SIZE];
+  fix_crack_frame<2>(in_plane, frame);
+  frame[PLANE_DAMAGE] = 0.5;
+  for (int k = 0; k < 1000; k++) rotate_crack_frame(Q, frame);
+  EXPECT_EQ(frame[NORMAL1 + 2], 0.0);
+  EXPECT_EQ(frame[NORMAL2 + 2], 0.0);
+  EXPECT_NEAR(frame[NORMAL1] * frame[NORMAL1] + frame[NORMAL1 + 1] * frame[NORMAL1 + 1], 1.0, 1e-14);
+}
+
+// The first crack fixes the frame on the principal axes; each plane then opens on its own
 // normal stress, by the crack band's law, and a tension that later grows across another
-// plane cracks that plane too (no stress locked in past the strength).
+// plane cracks that plane too (no stress locked in past the strength).  The damages are
+// the linear law's, solved apart (linear_history).
 TEST(FixedCrack, EachPlaneSoftensOnItsOwnNormalStress)
 {
   const CrackBand band(SofteningLaw::LINEAR, E, SIGMA_T, 0.02, 1e-3);
   double frame[CRACK_FRAME_SIZE] = {0.0};
   // below the strength nothing happens and no frame is fixed
   const double low[6] = {3.9e3, 1e3, 0.0, 0.0, 0.0, 0.0};
-  FixedCrackStep step = soften_fixed_cracks<3>(band, low, frame, HUGE_VAL);
+  FixedCrackStep step = soften_fixed_cracks<3>(band, planes, low, frame, HUGE_VAL);
   EXPECT_EQ(step.damage, 0.0);
   EXPECT_FALSE(frame_fixed(frame));
 
@@ -177,49 +332,58 @@ TEST(FixedCrack, EachPlaneSoftensOnItsOwnNormalStress)
   const double axis[3] = {0.0, 0.3, 1.0};
   double R[3][3];
   rotation(axis, 0.5, R);
-  const double uniaxial[3] = {5e3, 1e3, -2e3};
+  const double principal[3] = {5e3, 1e3, -2e3};
   double effective[6];
-  rotated_diagonal(uniaxial, R, effective);
-  step = soften_fixed_cracks<3>(band, effective, frame, HUGE_VAL);
+  rotated_diagonal(principal, R, effective);
+  step = soften_fixed_cracks<3>(band, planes, effective, frame, HUGE_VAL);
   ASSERT_TRUE(frame_fixed(frame));
   EXPECT_NEAR(std::fabs(frame[NORMAL1] * R[0][0] + frame[NORMAL1 + 1] * R[1][0] +
                         frame[NORMAL1 + 2] * R[2][0]),
               1.0, 1e-12);
-  const double d1 = band.damage(5e3 / E);
-  EXPECT_NEAR(frame[PLANE_DAMAGE], d1, 1e-14);
+  const double d1 = band.damage(linear_history(5e3, 0.02, 1e-3));
+  EXPECT_GT(d1, 0.1);
+  EXPECT_NEAR(frame[PLANE_DAMAGE], d1, 1e-12);
   EXPECT_EQ(frame[PLANE_DAMAGE + 1], 0.0);
-  EXPECT_NEAR(step.damage, d1, 1e-14);
+  EXPECT_NEAR(step.damage, d1, 1e-12);
+  double nominal[6];
+  degrade_fixed_cracks<3>(effective, frame, 1.0, planes, nominal);
+  EXPECT_NEAR(component(nominal, R, 0, 0), band.stress(linear_history(5e3, 0.02, 1e-3)), 1e-8);
 
   // the tension then turns to the frame's second normal and grows past the strength: that
-  // plane cracks by its own normal stress; the first keeps its damage (the history)
+  // plane cracks by its own normal stress, the first is shut and keeps its damage (the
+  // history)
   const double across[3] = {0.0, 6e3, 0.0};
   rotated_diagonal(across, R, effective);
-  step = soften_fixed_cracks<3>(band, effective, frame, HUGE_VAL);
-  const double d2 = band.damage(6e3 / E);
+  step = soften_fixed_cracks<3>(band, planes, effective, frame, HUGE_VAL);
+  const double kappa2 = linear_history(6e3, 0.02, 1e-3);
   EXPECT_NEAR(frame[PLANE_DAMAGE], d1, 1e-14);
-  EXPECT_NEAR(frame[PLANE_DAMAGE + 1], d2, 1e-12);
-  EXPECT_NEAR(step.damage, std::fmax(d1, d2), 1e-12);
-  double nominal[6];
-  degrade_fixed_cracks<3>(effective, frame, 1.0, nominal);
-  EXPECT_NEAR(component(nominal, R, 1, 1), (1.0 - d2) * 6e3, 1e-9);
-  EXPECT_NEAR(component(nominal, R, 1, 1), band.stress(6e3 / E), 1e-9);
+  EXPECT_NEAR(frame[PLANE_DAMAGE + 1], band.damage(kappa2), 1e-12);
+  EXPECT_NEAR(step.damage, std::fmax(d1, band.damage(kappa2)), 1e-12);
+  degrade_fixed_cracks<3>(effective, frame, 1.0, planes, nominal);
+  EXPECT_NEAR(component(nominal, R, 1, 1), band.stress(kappa2), 1e-8);
 
-  // under a bound each plane grows by at most one step's increment
+  // under a bound each plane grows by at most one step's increment past the damage whose
+  // secant carries the strength: k = sigma_t M / (A - sigma_t), d = E / (E + k)
   double slow[CRACK_FRAME_SIZE] = {0.0};
-  rotated_diagonal(uniaxial, R, effective);
-  step = soften_fixed_cracks<3>(band, effective, slow, 1e-3);
+  rotated_diagonal(principal, R, effective);
+  step = soften_fixed_cracks<3>(band, planes, effective, slow, 1e-3);
   EXPECT_TRUE(step.cracking);
-  EXPECT_NEAR(slow[PLANE_DAMAGE], damage_at_strength(5e3, SIGMA_T), 1e-14);
+  const double M = LAME + 2.0 * MU;
+  const double at_strength = E / (E + SIGMA_T * M / (5e3 - SIGMA_T));
+  EXPECT_NEAR(slow[PLANE_DAMAGE], at_strength, 1e-14);
+  degrade_fixed_cracks<3>(effective, slow, 1.0, planes, nominal);
+  EXPECT_NEAR(component(nominal, R, 0, 0), SIGMA_T, 1e-8);
 }
 
 // In 2D the frame lies in the plane and only its two in-plane planes crack: an
-// out-of-plane tension (plane strain's) is left alone.
+// out-of-plane tension (plane strain's) does not crack, and loses the Poisson share of the
+// in-plane opening, lambda e.
 TEST(FixedCrack, PlaneStrainCracksInPlaneOnly)
 {
   const CrackBand band(SofteningLaw::LINEAR, E, SIGMA_T, 0.02, 1e-3);
   const double effective[6] = {5e3, -1e3, 8e3, 2e3, 0.0, 0.0};
   double frame[CRACK_FRAME_SIZE] = {0.0};
-  soften_fixed_cracks<2>(band, effective, frame, HUGE_VAL);
+  soften_fixed_cracks<2>(band, planes, effective, frame, HUGE_VAL);
   ASSERT_TRUE(frame_fixed(frame));
   EXPECT_EQ(frame[NORMAL1 + 2], 0.0);
   EXPECT_EQ(frame[NORMAL2 + 2], 0.0);
@@ -227,14 +391,15 @@ TEST(FixedCrack, PlaneStrainCracksInPlaneOnly)
   // the in-plane principal stress cracks plane 1
   double largest, smallest;
   principal_in_plane(effective, largest, smallest);
-  EXPECT_NEAR(frame[PLANE_DAMAGE], band.damage(largest / E), 1e-12);
+  const double kappa = linear_history(largest, 0.02, 1e-3);
+  EXPECT_NEAR(frame[PLANE_DAMAGE], band.damage(kappa), 1e-12);
   double nominal[6];
-  degrade_fixed_cracks<2>(effective, frame, 0.0, nominal);
-  EXPECT_EQ(nominal[ZZ], effective[ZZ]);
-  double rotating[6];
-  degrade_tension<2>(effective, frame[PLANE_DAMAGE], rotating);
-  // a frame on the principal axes with one plane cracked: the rotating split, to round-off
-  for (int c = 0; c < 6; c++) EXPECT_NEAR(nominal[c], rotating[c], 1e-9 * largest_abs(effective));
+  degrade_fixed_cracks<2>(effective, frame, 0.0, planes, nominal);
+  // on the law: carried s(kappa) at the opening kappa - s / E
+  const double opening = kappa - band.stress(kappa) / E;
+  EXPECT_NEAR(nominal[ZZ], effective[ZZ] - LAME * opening, 1e-8);
+  const double n[3] = {frame[NORMAL1], frame[NORMAL1 + 1], 0.0};
+  EXPECT_NEAR(frame_component(nominal, n, n), band.stress(kappa), 1e-8);
 }
 
 // A particle still cracks while one of its planes lags what its normal stress calls for by
@@ -252,20 +417,28 @@ TEST(FixedCrack, LagIsTheSofteningStepsOwnAnswer)
   const double increment = 1e-3;
   double frame[CRACK_FRAME_SIZE] = {0.0};
   // intact and loaded past its strength: a step would not catch up
-  EXPECT_TRUE(fixed_cracks_lag<3>(band, effective, frame, increment));
+  EXPECT_TRUE(fixed_cracks_lag<3>(band, planes, effective, frame, increment));
   int steps = 0;
   for (; steps < 10000; steps++) {
-    const FixedCrackStep step = soften_fixed_cracks<3>(band, effective, frame, increment);
+    const FixedCrackStep step = soften_fixed_cracks<3>(band, planes, effective, frame, increment);
     double after[CRACK_FRAME_SIZE];
     for (int k = 0; k < CRACK_FRAME_SIZE; k++) after[k] = frame[k];
-    EXPECT_EQ(fixed_cracks_lag<3>(band, effective, frame, increment), step.cracking) << steps;
+    EXPECT_EQ(fixed_cracks_lag<3>(band, planes, effective, frame, increment), step.cracking)
+        << steps;
     for (int k = 0; k < CRACK_FRAME_SIZE; k++) EXPECT_EQ(frame[k], after[k]);    // unchanged
     if (!step.cracking) break;
   }
-  // the first step to 1 - sigma_t / sigma_1 = 1/3, then 1e-3 a step: after i more, d = 1/3 +
-  // i 1e-3, which stops cracking at the first i with 10/27 - d <= 1e-3, i = 37
-  EXPECT_EQ(steps, 37);
-  soften_fixed_cracks<3>(band, effective, frame, increment);
-  EXPECT_NEAR(frame[PLANE_DAMAGE], band.damage(6e3 / E), 1e-12);
-  EXPECT_FALSE(fixed_cracks_lag<3>(band, effective, frame, increment));
+  // the first step to the damage whose secant carries the strength, then 1e-3 a step: after
+  // i more, d = d_s + i 1e-3, which stops cracking at the first i with target - d <= 1e-3
+  // (plane 2, at 1 kPa less the opening's Poisson share, stays intact)
+  const double M = LAME + 2.0 * MU;
+  const double at_strength = E / (E + SIGMA_T * M / (6e3 - SIGMA_T));
+  const double target = band.damage(linear_history(6e3, 0.02, 1e-3));
+  int expected = 0;
+  while (target - (at_strength + expected * increment) > increment) expected++;
+  EXPECT_GT(expected, 10);
+  EXPECT_EQ(steps, expected);
+  soften_fixed_cracks<3>(band, planes, effective, frame, increment);
+  EXPECT_NEAR(frame[PLANE_DAMAGE], target, 1e-12);
+  EXPECT_FALSE(fixed_cracks_lag<3>(band, planes, effective, frame, increment));
 }
