@@ -519,7 +519,30 @@ void FixSPHDamage::prepare_update(int integrated)
     cracking_step = lmp->update->ntimestep;
     cracking_here = 0;
   }
+  if (crack_frame) turn_frames(integrated);
   average_opening_stress(integrated);
+}
+
+/* ----------------------------------------------------------------------
+   split fixed, after the stress update of a step: the frames fixed at
+   earlier steps turn by the spin that turned the effective stress (the
+   Jaumann update of fix sph/solid), before anything reads them
+------------------------------------------------------------------------- */
+
+void FixSPHDamage::turn_frames(int integrated)
+{
+  const double *const *gradients = pair->velocity_gradients();
+  // this fix's update() hides LAMMPS's Update, which holds the timestep
+  const double dt = lmp->update->dt;
+  const int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit) || !(mask[i] & integrated) || !frame_fixed(crack_frame[i])) continue;
+    const double *g = gradients[i];
+    const double L[3][3] = {{g[0], g[1], g[2]}, {g[3], g[4], g[5]}, {g[6], g[7], g[8]}};
+    double Q[3][3];
+    spin_rotation(L, dt, Q);
+    rotate_crack_frame(Q, crack_frame[i]);
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -653,9 +676,8 @@ template <int DIM> void FixSPHDamage::soften_atoms(int from, int to, int integra
 }
 
 /* ----------------------------------------------------------------------
-   split fixed: each atom's frame turns with its spin, then each plane
-   softens on its own normal stress; the atom's damage is that of its
-   most damaged plane
+   split fixed: each plane softens on its own normal stress; the atom's
+   damage is that of its most damaged plane
 ------------------------------------------------------------------------- */
 
 template <int DIM> void FixSPHDamage::soften_fixed_crack_atoms(int from, int to, int integrated)
@@ -666,19 +688,9 @@ template <int DIM> void FixSPHDamage::soften_fixed_crack_atoms(int from, int to,
   const int *mask = atom->mask;
   const double growth = max_increment();
   const bool per_atom_band = strength_index >= 0 || energy_index >= 0;
-  const double *const *gradients = pair->velocity_gradients();
-  const double dt = lmp->update->dt;
   int cracking = 0;
   for (int i = from; i < to; i++) {
     if (!(mask[i] & groupbit) || !(mask[i] & integrated)) continue;
-    // the frames fixed at earlier steps turn by the spin that turned the stress this step
-    if (frame_fixed(crack_frame[i])) {
-      const double *g = gradients[i];
-      const double L[3][3] = {{g[0], g[1], g[2]}, {g[3], g[4], g[5]}, {g[6], g[7], g[8]}};
-      double Q[3][3];
-      spin_rotation(L, dt, Q);
-      rotate_crack_frame(Q, crack_frame[i]);
-    }
     if (!may_start(i)) continue;
     const FixedCrackStep step = per_atom_band
         ? soften_fixed_cracks<DIM>(band_of(i), cracked_planes[type[i]], stress[i], crack_frame[i],

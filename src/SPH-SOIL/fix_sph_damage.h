@@ -125,6 +125,7 @@ class FixSPHDamage : public Fix {
   double max_increment() const;
   bool lags(int i, const SPHSoil::CrackBand &) const;
   void init_nonlocal_onset();
+  void turn_frames(int integrated);
   void average_opening_stress(int integrated);
   void count(double *);
 };

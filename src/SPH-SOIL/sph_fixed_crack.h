@@ -168,32 +168,42 @@ namespace SPHSoil {
         local[a][b] = local[b][a] = frame_component(effective, n[a], n[b]);
   }
 
-  // Openings couple the planes only through lambda < M: a sweep over the planes at a time
-  // (projected Gauss-Seidel: an opening is never negative) converges by lambda / M =
-  // nu / (1 - nu) or faster per sweep.
-  constexpr int CRACK_SWEEPS = 60;
-  inline bool openings_settled(double change, double scale)
-  {
-    return !(change > 1e-15 * scale);
-  }
-
-  // the planes' openings on their secants, for the damages of the frame
+  // The openings on the planes' secants: on the open set O, (2 G + k_i) e_i + lambda
+  // sum_O e = sigma_eff_ii, whose sum S = sum_O e is S = sum(A_i / (2 G + k_i)) / (1 +
+  // lambda sum 1 / (2 G + k_i)); a cracked plane outside O is shut, its normal stress
+  // sigma_eff_kk - lambda S <= 0.  The matrix is diagonal plus lambda 1 1^T, positive
+  // definite, so one set of open planes satisfies both; the sets are tried from all the
+  // cracked planes down.
   template <int DIM>
   inline void secant_openings(const CrackedElasticity &m, const double local[3][3],
                               const double frame[], double e[3])
   {
     e[0] = e[1] = e[2] = 0.0;
     const double *d = frame + PLANE_DAMAGE;
-    const double scale = std::fabs(local[0][0]) + std::fabs(local[1][1]) + std::fabs(local[2][2]);
-    for (int sweep = 0; sweep < CRACK_SWEEPS; sweep++) {
-      double change = 0.0;
-      for (int k = 0; k < DIM; k++) {
-        if (!(d[k] > 0.0)) continue;
-        const double opened = secant_opening(m, d[k], shut_normal_stress(m, local, e, k));
-        change = std::fmax(change, std::fabs(opened - e[k]));
-        e[k] = opened;
+    int cracked = 0;
+    for (int k = 0; k < DIM; k++)
+      if (d[k] > 0.0) cracked |= 1 << k;
+    const double two_g = m.p_wave - m.lambda;
+    for (int open = cracked; open > 0; open = (open - 1) & cracked) {
+      double weighted = 0.0, weights = 0.0;
+      for (int k = 0; k < DIM; k++)
+        if (open & (1 << k)) {
+          const double stiffness = two_g + crack_secant(m, d[k]);
+          weighted += local[k][k] / stiffness;
+          weights += 1.0 / stiffness;
+        }
+      const double sum = weighted / (1.0 + m.lambda * weights);
+      bool consistent = true;
+      for (int k = 0; k < DIM && consistent; k++) {
+        if (!(cracked & (1 << k))) continue;
+        const double shut = local[k][k] - m.lambda * sum;
+        consistent = open & (1 << k) ? shut > 0.0 : shut <= 0.0;
       }
-      if (openings_settled(change * m.p_wave, scale)) break;
+      if (!consistent) continue;
+      for (int k = 0; k < DIM; k++)
+        if (open & (1 << k))
+          e[k] = (local[k][k] - m.lambda * sum) / (two_g + crack_secant(m, d[k]));
+      return;
     }
   }
 
@@ -267,22 +277,22 @@ namespace SPHSoil {
     double opening, damage, target;
   };
 
-  // A plane of damage d at the step's start, its normal stress A were it shut: shut under
+  // A plane of damage d at the step's start (the band's history there: history), its normal
+  // stress A were it shut: shut under
   // compression; on its secant while that stays inside the band's law (an intact plane:
   // below the strength); else loaded along the law, its damage bounded by max_increment a
   // step past the damage at which it carries its strength (rate_bounded of sph_damage.h).
   inline PlaneStep load_plane(const CrackBand &band, const CrackedElasticity &m, double shut,
-                              double d, double max_increment)
+                              double d, double history, double max_increment)
   {
     if (!(shut > 0.0)) return {0.0, d, d};
     if (d > 0.0) {
       const double opened = secant_opening(m, d, shut);
-      if (d >= 1.0 || shut - m.p_wave * opened <= band.stress(band.history(d)))
-        return {opened, d, d};
+      if (d >= 1.0 || shut - m.p_wave * opened <= band.stress(history)) return {opened, d, d};
     } else if (shut <= band.strength()) {
       return {0.0, 0.0, 0.0};
     }
-    const double target = std::fmax(d, band.damage(loaded_history(band, m, shut, band.history(d))));
+    const double target = std::fmax(d, band.damage(loaded_history(band, m, shut, history)));
     double reached = target;
     if (still_cracking(target, d, max_increment)) {
       // the damage whose secant carries the strength: k = sigma_t M / (A - sigma_t)
@@ -293,6 +303,12 @@ namespace SPHSoil {
     }
     return {secant_opening(m, reached, shut), reached, target};
   }
+
+  // The planes load one another only through the Poisson share of their openings, lambda /
+  // (2 G + lambda) or less of a change a pass: the passes end once no damage moves by more
+  // than round-off, within a bound that only planes softening together near snap-back reach.
+  constexpr int CRACK_PASSES = 60;
+  constexpr double DAMAGE_SETTLED = 1e-14;
 
   // one step of softening of all the planes: the largest damage reached, and whether any
   // plane still cracks (its damage more than one step's growth behind its target)
@@ -320,21 +336,25 @@ namespace SPHSoil {
     frame_normals(frame, n);
     frame_stress(effective, n, local);
     double *d = frame + PLANE_DAMAGE;
-    const double start[3] = {d[0], d[1], d[2]};
-    for (int k = 0; k < 3; k++) target[k] = start[k];
-    double e[3] = {0.0, 0.0, 0.0};
-    const double scale = std::fabs(local[0][0]) + std::fabs(local[1][1]) + std::fabs(local[2][2]);
-    for (int sweep = 0; sweep < CRACK_SWEEPS; sweep++) {
-      double change = 0.0;
+    double start[3], history[3];
+    for (int k = 0; k < 3; k++) {
+      start[k] = target[k] = d[k];
+      history[k] = k < DIM ? band.history(d[k]) : 0.0;
+    }
+    // each pass loads every plane on the openings of the others' damages so far, until the
+    // damages hold (two passes where one plane cracks)
+    for (int pass = 0; pass < CRACK_PASSES; pass++) {
+      double e[3];
+      secant_openings<DIM>(m, local, frame, e);
+      bool moved = false;
       for (int k = 0; k < DIM; k++) {
-        const PlaneStep step =
-            load_plane(band, m, shut_normal_stress(m, local, e, k), start[k], max_increment);
-        change = std::fmax(change, std::fabs(step.opening - e[k]));
-        e[k] = step.opening;
+        const PlaneStep step = load_plane(band, m, shut_normal_stress(m, local, e, k), start[k],
+                                          history[k], max_increment);
+        if (std::fabs(step.damage - d[k]) > DAMAGE_SETTLED) moved = true;
         d[k] = step.damage;
         target[k] = step.target;
       }
-      if (openings_settled(change * m.p_wave, scale)) break;
+      if (!moved) break;
     }
     bool cracking = false;
     for (int k = 0; k < DIM; k++)
@@ -356,18 +376,28 @@ namespace SPHSoil {
   }
 
   // Whether a particle still cracks: the damage of one of its planes more than one step's
-  // growth behind what the planes' stresses call for, without advancing anything (the
-  // targets of a step taken on a copy of the frame).
+  // growth behind what its normal stress calls for, on the openings of the present damages
+  // (the softening step's own answer once its passes have settled), without advancing
+  // anything.  An intact particle: on its largest principal stress.
   template <int DIM>
   inline bool fixed_cracks_lag(const CrackBand &band, const CrackedElasticity &m,
                                const double effective[6], const double frame[],
                                double max_increment)
   {
-    double copy[CRACK_FRAME_SIZE], target[3];
-    for (int k = 0; k < CRACK_FRAME_SIZE; k++) copy[k] = frame[k];
-    soften_planes<DIM>(band, m, effective, copy, max_increment, target);
-    for (int k = 0; k < DIM; k++)
-      if (still_cracking(target[k], frame[PLANE_DAMAGE + k], max_increment)) return true;
+    if (!frame_fixed(frame)) {
+      const SofteningStep first = soften_step<DIM>(band, effective, 0.0, HUGE_VAL);
+      return still_cracking(first.target, 0.0, max_increment);
+    }
+    double n[3][3], local[3][3], e[3];
+    frame_normals(frame, n);
+    frame_stress(effective, n, local);
+    secant_openings<DIM>(m, local, frame, e);
+    for (int k = 0; k < DIM; k++) {
+      const double d = frame[PLANE_DAMAGE + k];
+      const PlaneStep step =
+          load_plane(band, m, shut_normal_stress(m, local, e, k), d, band.history(d), HUGE_VAL);
+      if (still_cracking(step.target, d, max_increment)) return true;
+    }
     return false;
   }
 

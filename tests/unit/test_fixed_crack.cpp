@@ -25,12 +25,13 @@ const CrackedElasticity planes(soil);
 const double LAME = E * NU / ((1.0 + NU) * (1.0 - 2.0 * NU)), MU = E / (2.0 * (1.0 + NU));
 
 // the stress of a strain given by its frame components: R (lambda tr(eps) I + 2 mu eps) R^T
-void stress_of_strain(const double R[3][3], const double strain[3][3], double s[6])
+void stress_of_strain(const double R[3][3], const double strain[3][3], double s[6],
+                      double lame = LAME, double mu = MU)
 {
   const double tr = strain[0][0] + strain[1][1] + strain[2][2];
   double local[3][3];
   for (int a = 0; a < 3; a++)
-    for (int b = 0; b < 3; b++) local[a][b] = 2.0 * MU * strain[a][b] + (a == b ? LAME * tr : 0.0);
+    for (int b = 0; b < 3; b++) local[a][b] = 2.0 * mu * strain[a][b] + (a == b ? lame * tr : 0.0);
   constexpr int row[6] = {0, 1, 2, 0, 0, 1}, col[6] = {0, 1, 2, 1, 2, 2};
   for (int c = 0; c < 6; c++) {
     s[c] = 0.0;
@@ -84,33 +85,83 @@ double largest_abs(const double s[6])
 // Poisson stress of the opening, and the plane would not follow the law.
 TEST(FixedCrack, UniaxialTensionFollowsTheBandsLaw)
 {
-  const CrackBand band(SofteningLaw::LINEAR, E, SIGMA_T, 0.02, 1e-3);
   const double axis[3] = {0.3, -1.0, 0.7};
   double R[3][3];
   rotation(axis, 0.83, R);
-  double frame[CRACK_FRAME_SIZE] = {0.0};
-  for (int step = 1; step <= 120; step++) {
-    const double strain = 1e-4 * step;    // to 1.2 %, past the law's kappa_f = 1 %
-    double lo = -strain, hi = 0.0, trial[CRACK_FRAME_SIZE], nominal[6], effective[6];
-    for (int bisection = 0; bisection < 200; bisection++) {
-      const double lateral = 0.5 * (lo + hi);
-      const double eps[3][3] = {{strain, 0.0, 0.0}, {0.0, lateral, 0.0}, {0.0, 0.0, lateral}};
-      stress_of_strain(R, eps, effective);
-      for (int k = 0; k < CRACK_FRAME_SIZE; k++) trial[k] = frame[k];
-      soften_fixed_cracks<3>(band, planes, effective, trial, HUGE_VAL);
-      degrade_fixed_cracks<3>(effective, trial, 0.0, planes, nominal);
-      // the lateral stress grows with the lateral strain
-      if (component(nominal, R, 1, 1) > 0.0)
-        hi = lateral;
-      else
-        lo = lateral;
+  for (const SofteningLaw law : {SofteningLaw::LINEAR, SofteningLaw::EXPONENTIAL})
+    for (const double nu : {0.2, 0.45}) {
+      const CrackBand band(law, E, SIGMA_T, 0.02, 1e-3);
+      const CrackedElasticity skeleton(ElasticMaterial{E, nu, 1330.0});
+      const double lame = E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu)), mu = E / (2.0 * (1.0 + nu));
+      double frame[CRACK_FRAME_SIZE] = {0.0};
+      for (int step = 1; step <= 120; step++) {
+        const double strain = 1e-4 * step;    // to 1.2 %, past the linear law's kappa_f = 1 %
+        double lo = -strain, hi = 0.0, trial[CRACK_FRAME_SIZE], nominal[6], effective[6];
+        for (int bisection = 0; bisection < 200; bisection++) {
+          const double lateral = 0.5 * (lo + hi);
+          const double eps[3][3] = {{strain, 0.0, 0.0}, {0.0, lateral, 0.0}, {0.0, 0.0, lateral}};
+          stress_of_strain(R, eps, effective, lame, mu);
+          for (int k = 0; k < CRACK_FRAME_SIZE; k++) trial[k] = frame[k];
+          soften_fixed_cracks<3>(band, skeleton, effective, trial, HUGE_VAL);
+          degrade_fixed_cracks<3>(effective, trial, 0.0, skeleton, nominal);
+          // the lateral stress grows with the lateral strain
+          if (component(nominal, R, 1, 1) > 0.0)
+            hi = lateral;
+          else
+            lo = lateral;
+        }
+        for (int k = 0; k < CRACK_FRAME_SIZE; k++) frame[k] = trial[k];
+        EXPECT_NEAR(component(nominal, R, 0, 0), band.stress(strain), 1e-6 * SIGMA_T)
+            << strain << " " << nu;
+        EXPECT_NEAR(component(nominal, R, 2, 2), 0.0, 1e-6 * SIGMA_T) << strain << " " << nu;
+        EXPECT_NEAR(largest_plane_damage(frame), band.damage(strain), 1e-9) << strain << " " << nu;
+      }
+      if (law == SofteningLaw::LINEAR) EXPECT_NEAR(largest_plane_damage(frame), 1.0, 1e-12);
     }
-    for (int k = 0; k < CRACK_FRAME_SIZE; k++) frame[k] = trial[k];
-    EXPECT_NEAR(component(nominal, R, 0, 0), band.stress(strain), 1e-6 * SIGMA_T) << strain;
-    EXPECT_NEAR(component(nominal, R, 2, 2), 0.0, 1e-6 * SIGMA_T) << strain;
-    EXPECT_NEAR(largest_plane_damage(frame), band.damage(strain), 1e-9) << strain;
+}
+
+// Two planes open and a damaged one pressed shut, for a soil nearly incompressible too:
+// the strain the carried stress leaves to the cracks, eps - C^-1 sigma, is a sum of openings
+// e_k n_k n_k, each open plane carries its secant's k e_k and the shut one no tension (the
+// conditions the openings solve, checked on the stress alone).
+TEST(FixedCrack, OpeningsMeetTheirConditions)
+{
+  const double axis[3] = {-0.4, 1.0, 0.3};
+  double R[3][3];
+  rotation(axis, 0.7, R);
+  const double strain[3][3] = {
+      {2.0e-3, 0.3e-3, -0.1e-3}, {0.3e-3, 1.5e-3, 0.2e-3}, {-0.1e-3, 0.2e-3, -2.5e-3}};
+  const double d[3] = {0.7, 0.4, 0.9};
+  for (const double nu : {0.2, 0.45, 0.49}) {
+    const CrackedElasticity skeleton(ElasticMaterial{E, nu, 1330.0});
+    const double lame = E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu)), mu = E / (2.0 * (1.0 + nu));
+    double effective[6], frame[CRACK_FRAME_SIZE], nominal[6];
+    stress_of_strain(R, strain, effective, lame, mu);
+    frame_of(R, d[0], d[1], d[2], frame);
+    degrade_fixed_cracks<3>(effective, frame, 1.0, skeleton, nominal);
+    // the elastic strain of the carried stress, in the frame: (sigma - lambda tr / (3 lambda
+    // + 2 mu) I) / (2 mu)
+    double local[3][3];
+    for (int a = 0; a < 3; a++)
+      for (int b = 0; b < 3; b++) local[a][b] = component(nominal, R, a, b);
+    const double tr = local[0][0] + local[1][1] + local[2][2];
+    double opening[3][3];
+    for (int a = 0; a < 3; a++)
+      for (int b = 0; b < 3; b++) {
+        const double elastic =
+            (local[a][b] - (a == b ? lame * tr / (3.0 * lame + 2.0 * mu) : 0.0)) / (2.0 * mu);
+        opening[a][b] = strain[a][b] - elastic;
+      }
+    const double scale = 1e-9 * 2e-3;
+    for (int a = 0; a < 3; a++)
+      for (int b = a + 1; b < 3; b++) EXPECT_NEAR(opening[a][b], 0.0, scale) << nu;
+    EXPECT_GT(opening[0][0], 1e-5) << nu;
+    EXPECT_GT(opening[1][1], 1e-5) << nu;
+    EXPECT_NEAR(opening[2][2], 0.0, scale) << nu;
+    for (int k = 0; k < 2; k++)
+      EXPECT_NEAR(local[k][k], (1.0 - d[k]) * E / d[k] * opening[k][k], 1e-9 * SIGMA_T) << nu;
+    EXPECT_LT(local[2][2], 0.0) << nu;
   }
-  EXPECT_NEAR(largest_plane_damage(frame), 1.0, 1e-12);
 }
 
 // The openings as strains: a plane of damage d opened by e carries C (eps - e n1 n1) with e
@@ -441,4 +492,17 @@ TEST(FixedCrack, LagIsTheSofteningStepsOwnAnswer)
   soften_fixed_cracks<3>(band, planes, effective, frame, increment);
   EXPECT_NEAR(frame[PLANE_DAMAGE], target, 1e-12);
   EXPECT_FALSE(fixed_cracks_lag<3>(band, planes, effective, frame, increment));
+
+  // two planes cracking together, each opening easing the other: the same answer
+  const double biaxial[3] = {6e3, 5.5e3, -1e3};
+  rotated_diagonal(biaxial, R, effective);
+  double both[CRACK_FRAME_SIZE] = {0.0};
+  for (steps = 0; steps < 10000; steps++) {
+    const FixedCrackStep step = soften_fixed_cracks<3>(band, planes, effective, both, increment);
+    EXPECT_EQ(fixed_cracks_lag<3>(band, planes, effective, both, increment), step.cracking)
+        << steps;
+    if (!step.cracking) break;
+  }
+  EXPECT_GT(both[PLANE_DAMAGE + 1], 0.0);
+  EXPECT_LT(steps, 10000);
 }
