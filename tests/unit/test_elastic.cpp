@@ -133,17 +133,10 @@ TEST(JaumannHookeUpdate, RigidRotationIsObjective)
   EXPECT_NEAR(lambda[2], -1.0e3, 1e-12 * 3.0e3);
 
   const double turned = steps * 2.0 * std::atan(0.5 * omega * dt);
-  double Rt[3][3], expected[6], m[3][3], Rm[3][3];
+  double Rt[3][3], expected[6];
   rotation(axis, turned, Rt);
-  to_matrix(start, m);
-  for (int i = 0; i < 3; i++)
-    for (int j = 0; j < 3; j++) Rm[i][j] = Rt[i][0] * m[0][j] + Rt[i][1] * m[1][j] + Rt[i][2] * m[2][j];
-  const int row[6] = {0, 1, 2, 0, 0, 1}, col[6] = {0, 1, 2, 1, 2, 2};
-  for (int c = 0; c < 6; c++) {
-    const int i = row[c], j = col[c];
-    expected[c] = Rm[i][0] * Rt[j][0] + Rm[i][1] * Rt[j][1] + Rm[i][2] * Rt[j][2];
-    EXPECT_NEAR(s[c], expected[c], 1e-10 * 3.0e3);
-  }
+  sph_soil_test::turned(Rt, start, expected);
+  for (int c = 0; c < 6; c++) EXPECT_NEAR(s[c], expected[c], 1e-10 * 3.0e3);
   EXPECT_NEAR(turned, 0.5 * pi, 1e-5);
 }
 

@@ -17,6 +17,7 @@ using namespace LAMMPS_NS::SPHSoil;
 using sph_soil_test::rotated_diagonal;
 using sph_soil_test::rotation;
 using sph_soil_test::spin_gradient;
+using sph_soil_test::turned;
 
 namespace {
 constexpr double E = 4.0e6, NU = 0.2, SIGMA_T = 4.0e3;    // the paper's soil
@@ -32,12 +33,7 @@ void stress_of_strain(const double R[3][3], const double strain[3][3], double s[
   double local[3][3];
   for (int a = 0; a < 3; a++)
     for (int b = 0; b < 3; b++) local[a][b] = 2.0 * mu * strain[a][b] + (a == b ? lame * tr : 0.0);
-  constexpr int row[6] = {0, 1, 2, 0, 0, 1}, col[6] = {0, 1, 2, 1, 2, 2};
-  for (int c = 0; c < 6; c++) {
-    s[c] = 0.0;
-    for (int a = 0; a < 3; a++)
-      for (int b = 0; b < 3; b++) s[c] += local[a][b] * R[row[c]][a] * R[col[c]][b];
-  }
+  turned(R, local, s);
 }
 
 // the linear law's history on its softening branch for a plane whose normal stress were it
@@ -259,18 +255,6 @@ TEST(FixedCrack, RotatesWithTheFrame)
   degrade_fixed_cracks<3>(effective, frame, 0.5, planes, nominal);
 
   // Q s Q^T and the frame Q R
-  auto turn = [&](const double s[6], double out[6]) {
-    double m[3][3], t[3][3];
-    to_matrix(s, m);
-    for (int i = 0; i < 3; i++)
-      for (int j = 0; j < 3; j++) {
-        t[i][j] = 0.0;
-        for (int a = 0; a < 3; a++)
-          for (int b = 0; b < 3; b++) t[i][j] += Q[i][a] * m[a][b] * Q[j][b];
-      }
-    out[XX] = t[0][0], out[YY] = t[1][1], out[ZZ] = t[2][2];
-    out[XY] = t[0][1], out[XZ] = t[0][2], out[YZ] = t[1][2];
-  };
   double QR[3][3];
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 3; j++) {
@@ -278,8 +262,8 @@ TEST(FixedCrack, RotatesWithTheFrame)
       for (int a = 0; a < 3; a++) QR[i][j] += Q[i][a] * R[a][j];
     }
   double turned_effective[6], turned_nominal[6], frame_turned[CRACK_FRAME_SIZE], nominal_turned[6];
-  turn(effective, turned_effective);
-  turn(nominal, turned_nominal);
+  turned(Q, effective, turned_effective);
+  turned(Q, nominal, turned_nominal);
   frame_of(QR, 0.8, 0.3, 0.0, frame_turned);
   degrade_fixed_cracks<3>(turned_effective, frame_turned, 0.5, planes, nominal_turned);
   for (int c = 0; c < 6; c++) EXPECT_NEAR(nominal_turned[c], turned_nominal[c], 1e-9 * 5e3) << c;
@@ -315,9 +299,9 @@ TEST(FixedCrack, FrameTurnsWithTheMaterialsSpin)
     jaumann_hooke_update(L, dt, soil.bulk_modulus(), soil.shear_modulus(), 1.0, effective);
     rotate_crack_frame(Q, frame);
   }
-  const double turned = steps * 2.0 * std::atan(0.5 * omega * dt);
+  const double angle = steps * 2.0 * std::atan(0.5 * omega * dt);
   double Rt[3][3];
-  rotation(axis, turned, Rt);
+  rotation(axis, angle, Rt);
   for (int k = 0; k < 3; k++) {
     double expected1 = 0.0, expected2 = 0.0;
     for (int a = 0; a < 3; a++) {
@@ -329,17 +313,10 @@ TEST(FixedCrack, FrameTurnsWithTheMaterialsSpin)
   }
   for (int k = 0; k < 3; k++) EXPECT_EQ(frame[PLANE_DAMAGE + k], k == 0 ? 0.6 : k == 1 ? 0.2 : 0.0);
 
-  double carried_now[6], m[3][3], Rm[3][3];
+  double carried_now[6], expected[6];
   degrade_fixed_cracks<3>(effective, frame, 0.3, planes, carried_now);
-  to_matrix(carried, m);
-  for (int i = 0; i < 3; i++)
-    for (int j = 0; j < 3; j++) Rm[i][j] = Rt[i][0] * m[0][j] + Rt[i][1] * m[1][j] + Rt[i][2] * m[2][j];
-  const int row[6] = {0, 1, 2, 0, 0, 1}, col[6] = {0, 1, 2, 1, 2, 2};
-  for (int c = 0; c < 6; c++) {
-    const int i = row[c], j = col[c];
-    const double expected = Rm[i][0] * Rt[j][0] + Rm[i][1] * Rt[j][1] + Rm[i][2] * Rt[j][2];
-    EXPECT_NEAR(carried_now[c], expected, 1e-9 * 6e3) << c;
-  }
+  turned(Rt, carried, expected);
+  for (int c = 0; c < 6; c++) EXPECT_NEAR(carried_now[c], expected[c], 1e-9 * 6e3) << c;
 }
 
 // A frame not yet fixed stays empty under any spin, and a plane-strain spin (about z) keeps

@@ -28,6 +28,25 @@ inline void rotated_diagonal(const double l[3], const double R[3][3], double s[6
   LAMMPS_NS::SPHSoil::from_principal(l, R, s);
 }
 
+// s = R m R^T, a tensor given by its components in the frame of R's columns, in the lab
+inline void turned(const double R[3][3], const double m[3][3], double s[6])
+{
+  constexpr int row[6] = {0, 1, 2, 0, 0, 1}, col[6] = {0, 1, 2, 1, 2, 2};
+  for (int c = 0; c < 6; c++) {
+    s[c] = 0.0;
+    for (int a = 0; a < 3; a++)
+      for (int b = 0; b < 3; b++) s[c] += R[row[c]][a] * m[a][b] * R[col[c]][b];
+  }
+}
+
+// the same for a symmetric tensor in Voigt order
+inline void turned(const double R[3][3], const double voigt[6], double s[6])
+{
+  double m[3][3];
+  LAMMPS_NS::SPHSoil::to_matrix(voigt, m);
+  turned(R, m, s);
+}
+
 // the velocity gradient of a rigid spin omega about the unit axis n: L = W, W x = omega n x x
 inline void spin_gradient(const double n[3], double omega, double L[3][3])
 {
