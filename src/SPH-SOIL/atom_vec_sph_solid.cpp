@@ -197,9 +197,7 @@ void AtomVecSPHSolid::pack_property_atom(int index, double *buf, int nvalues, in
       buf[n] = damage[i];
     else if (index <= STRESS_LAST) {
       double carried[6];
-      const FixSPHDamage *owner = nullptr;
-      for (const auto damage_fix : fixed_cracks)
-        if (!owner && (mask[i] & damage_fix->groupbit)) owner = damage_fix;
+      const FixSPHDamage *owner = FixSPHDamage::fixed_crack_owner(fixed_cracks, mask[i]);
       const double d = split ? damage[i] : 0.0;
       if (owner)
         owner->carried_stress(i, carried);

@@ -65,6 +65,13 @@ class FixSPHDamage : public Fix {
   bool stress_is_effective() const { return effective_stress; }
   // split fixed: the cracks lie across the planes of a frame fixed per atom
   bool has_fixed_cracks() const { return crack_frame != nullptr; }
+  // the first of these fixes (split fixed) whose group holds an atom of this mask, or nullptr
+  template <class Fixes> static const FixSPHDamage *fixed_crack_owner(const Fixes &fixes, int mask)
+  {
+    for (const auto fix : fixes)
+      if (mask & fix->groupbit) return fix;
+    return nullptr;
+  }
   // the stress local atom i of the group carries: its stress under the paper's rule; under
   // the crack band its effective stress less the damaged part, by the fix's split
   void carried_stress(int i, double out[6]) const;

@@ -887,10 +887,7 @@ int PairSPHSolid::any_damage() const
 
 const FixSPHDamage *PairSPHSolid::fixed_crack_owner(int i) const
 {
-  const int mask = atom->mask[i];
-  for (const auto damage_fix : fixed_crack_fixes)
-    if (mask & damage_fix->groupbit) return damage_fix;
-  return nullptr;
+  return FixSPHDamage::fixed_crack_owner(fixed_crack_fixes, atom->mask[i]);
 }
 
 /* ----------------------------------------------------------------------
