@@ -61,23 +61,23 @@ enum { DAMAGED = 0, DAMAGED_FRACTION, CRACKED, DISSIPATED, CRACKING, NVALUES };
    fix ID group sph/damage [model softening|brittle] [law linear|exponential]
        [strength types sigma_t] [strength_field d_name] [energy types G_f]
        [energy_field d_name] [band factor] [cut yes|no] [residual keep|release]
-       [nonlocal R] [speed v] [split rotating|fixed beta]
+       [nonlocal R] [speed v] [split rotating|fixed beta] [friction mu]
 ------------------------------------------------------------------------- */
 
 FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), model(Model::SOFTENING), law(SofteningLaw::LINEAR),
     band_factor(DEFAULT_BAND_FACTOR), cut_pairs(-1), see_through_own_cut(false),
-    effective_stress(0), keep_residual(false), shear_retention(0.0), crack_frame(nullptr),
-    band_width(0.0), strength_field(nullptr), strength_index(-1), energy_field(nullptr),
-    energy_index(-1), released(0.0), onset_radius(0.0), crack_speed(0.0), softened_bits(0),
-    cracking_here(0), cracking_step(-1), list(nullptr), pair(nullptr)
+    effective_stress(0), keep_residual(false), crack_frame(nullptr), band_width(0.0),
+    strength_field(nullptr), strength_index(-1), energy_field(nullptr), energy_index(-1),
+    released(0.0), onset_radius(0.0), crack_speed(0.0), softened_bits(0), cracking_here(0),
+    cracking_step(-1), list(nullptr), pair(nullptr)
 {
   if (!atom->style_match("sph/solid"))
     error->all(FLERR, "Fix sph/damage requires atom_style sph/solid");
   strength_overrides.assign(atom->ntypes + 1, 0.0);
   energy_overrides.assign(atom->ntypes + 1, 0.0);
 
-  int residual_given = 0;
+  int residual_given = 0, friction_given = 0;
   bool fixed_split = false;
   const char *softening_keyword = nullptr;    // a keyword only the crack band reads
   int iarg = 3;
@@ -163,8 +163,8 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
       } else if (strcmp(arg[iarg + 1], "fixed") == 0) {
         if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage split fixed", error);
         fixed_split = true;
-        shear_retention = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-        if (!(shear_retention >= 0.0 && shear_retention <= 1.0))
+        crack_faces.retention = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+        if (!(crack_faces.retention >= 0.0 && crack_faces.retention <= 1.0))
           error->all(FLERR,
                      "Fix sph/damage: split fixed retention {} must lie in [0, 1] (the share "
                      "of shear an open crack keeps)",
@@ -173,6 +173,16 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
       } else {
         error->all(FLERR, "Fix sph/damage: split {} must be 'rotating' or 'fixed'", arg[iarg + 1]);
       }
+    } else if (strcmp(arg[iarg], "friction") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage friction", error);
+      friction_given = 1;
+      crack_faces.friction = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(crack_faces.friction >= 0.0) || !std::isfinite(crack_faces.friction))
+        error->all(FLERR,
+                   "Fix sph/damage: friction {} must be a friction coefficient >= 0 (of the "
+                   "faces of a crack pressed shut)",
+                   arg[iarg + 1]);
+      iarg += 2;
     } else if (strcmp(arg[iarg], "residual") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/damage residual", error);
       if (strcmp(arg[iarg + 1], "keep") == 0)
@@ -196,6 +206,10 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
                "Fix sph/damage: '{}' belongs to model softening (the paper's rule has "
                "no softening law, fracture energy, band or split)",
                softening_keyword);
+  if (friction_given && !fixed_split)
+    error->all(FLERR,
+               "Fix sph/damage: 'friction' belongs to split fixed (the faces of its cracks "
+               "hold shear by friction)");
   if (model == Model::SOFTENING && residual_given)
     error->all(FLERR,
                "Fix sph/damage: 'residual' belongs to model brittle; the softening "
@@ -851,9 +865,9 @@ void FixSPHDamage::carried_stress(int i, double out[6]) const
   if (crack_frame) {
     const CrackedElasticity &planes = cracked_planes[atom->type[i]];
     if (planar)
-      degrade_fixed_cracks<2>(stress, crack_frame[i], shear_retention, planes, out);
+      degrade_fixed_cracks<2>(stress, crack_frame[i], crack_faces, planes, out);
     else
-      degrade_fixed_cracks<3>(stress, crack_frame[i], shear_retention, planes, out);
+      degrade_fixed_cracks<3>(stress, crack_frame[i], crack_faces, planes, out);
   } else {
     const double d = effective_stress ? atom->damage[i] : 0.0;
     if (planar)

@@ -94,10 +94,10 @@ class FixSPHDamage : public Fix {
   double band_factor;    // l_c = band_factor * dp
   int cut_pairs;         // cracks cut pair interactions
   bool see_through_own_cut;
-  int effective_stress;      // the atoms' stress is effective (crack band)
-  bool keep_residual;        // paper's rule: what a failed particle keeps
-  double shear_retention;    // split fixed: the share of shear an open crack keeps
-  double **crack_frame;      // split fixed: per atom (sph_fixed_crack.h); else nullptr
+  int effective_stress;               // the atoms' stress is effective (crack band)
+  bool keep_residual;                 // paper's rule: what a failed particle keeps
+  SPHSoil::CrackFaces crack_faces;    // split fixed: the shear a crack's faces carry
+  double **crack_frame;               // split fixed: per atom (sph_fixed_crack.h); else nullptr
   std::vector<double> strength_overrides, energy_overrides;    // 0 where pair_coeff's is used
   std::vector<double> strengths;                               // sigma_t per type
   std::vector<SPHSoil::CrackBand> bands;                       // per type

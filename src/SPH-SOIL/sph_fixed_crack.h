@@ -9,8 +9,9 @@
 // a crack strain that the band's law and its own damage set, so that a second and a third
 // crack can open across the other planes; the openings are strains of their own, which take
 // off the effective stress the normal stress they relieve and the Poisson stress an opening
-// would otherwise pull across the other planes.  The shear on the frame's planes is kept
-// where they are shut, and kept by the retention factor beta where one of them is open.
+// would otherwise pull across the other planes.  Across a cracked plane the shear is kept
+// by the retention factor beta, and where the plane is pressed shut its faces hold the rest
+// by friction, up to mu times the pressure (Coulomb).
 // The rotating split of sph_damage.h takes the tensile principal part off whatever its
 // direction, and with it the shear that a stress with a tensile principal value holds: a
 // row of particles cracked across by a tension along it then lets go of the shear across
@@ -207,13 +208,35 @@ namespace SPHSoil {
     }
   }
 
+  // How a crack's faces carry shear: an open crack keeps the share beta (the retention);
+  // faces pressed shut hold the rest by friction, up to mu times the pressure across them.
+  struct CrackFaces {
+    double retention = 0.0, friction = 0.0;
+  };
+
+  // The shear tau that a plane of damage d lets through, pressed shut by the pressure p
+  // (0 when open): of the share (1 - beta) tau a crack lets slide, the friction holds up to
+  // mu p.  An intact plane carries tau.  What the friction holds goes to zero with p as a
+  // crack opens, and grows from it as it shuts, so that the stress is continuous through
+  // the crack's closure: faces that held the effective stress's shear in full once shut
+  // would give back in one step all the shear strain an open crack slid through.  The
+  // friction keeps no history of the slip: it acts on the total shear strain, so faces that
+  // slid while open and then shut hold at most mu p of that slip.
+  inline double face_shear(double tau, double d, double pressure, const CrackFaces &faces)
+  {
+    const double sliding = (1.0 - faces.retention) * tau;
+    const double grip = pressure > 0.0 ? faces.friction * pressure : 0.0;
+    const double held = std::fabs(sliding) < grip ? sliding : std::copysign(grip, sliding);
+    return tau - d * (sliding - held);
+  }
+
   // The stress a particle carries, in the frame: the openings' strains taken off the
-  // effective stress (above); the shear between two planes times 1 - (1 - beta) d of the
-  // more damaged open one of the two (beta, the retention, the share of shear an open
-  // crack keeps), in full between planes shut or intact.
+  // effective stress (above); between two planes the smaller in magnitude of the shears
+  // their faces let through (face_shear), the weaker plane's.
   template <int DIM>
   inline void degrade_fixed_cracks(const double effective[6], const double frame[],
-                                   double retention, const CrackedElasticity &m, double nominal[6])
+                                   const CrackFaces &faces, const CrackedElasticity &m,
+                                   double nominal[6])
   {
     for (int c = 0; c < 6; c++) nominal[c] = effective[c];
     if (!frame_fixed(frame)) return;
@@ -222,15 +245,15 @@ namespace SPHSoil {
     frame_stress(effective, n, local);
     secant_openings<DIM>(m, local, frame, e);
     const double opened = e[0] + e[1] + e[2];
-    double open[3];
-    for (int k = 0; k < 3; k++) {
-      local[k][k] -= m.lambda * opened + (m.p_wave - m.lambda) * e[k];
-      open[k] = e[k] > 0.0 ? frame[PLANE_DAMAGE + k] : 0.0;
-    }
+    for (int k = 0; k < 3; k++) local[k][k] -= m.lambda * opened + (m.p_wave - m.lambda) * e[k];
+    // in 2D the plane across n3 does not crack
+    const double d[3] = {frame[PLANE_DAMAGE], frame[PLANE_DAMAGE + 1],
+                         DIM == 3 ? frame[PLANE_DAMAGE + 2] : 0.0};
     for (int a = 0; a < 3; a++)
       for (int b = a + 1; b < 3; b++) {
-        const double loss = open[a] > open[b] ? open[a] : open[b];
-        local[a][b] = local[b][a] = local[a][b] * (1.0 - (1.0 - retention) * loss);
+        const double across_a = face_shear(local[a][b], d[a], -local[a][a], faces);
+        const double across_b = face_shear(local[a][b], d[b], -local[b][b], faces);
+        local[a][b] = local[b][a] = std::fabs(across_a) < std::fabs(across_b) ? across_a : across_b;
       }
     // back to the lab frame: sum over a, b of local[a][b] n[a] n[b]^T
     constexpr int row[6] = {0, 1, 2, 0, 0, 1};

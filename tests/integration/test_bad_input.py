@@ -161,6 +161,13 @@ CASES = {
                                                         "energy 1 0.5 split fixed 1.5"),
                                              r"Fix sph/damage: split fixed retention 1\.5 must lie "
                                              r"in \[0, 1\]"),
+    "damage friction without split fixed": (dict(extra="fix dmg all sph/damage strength 1 4000 "
+                                                       "energy 1 0.5 friction 0.5"),
+                                             r"Fix sph/damage: 'friction' belongs to split fixed"),
+    "damage friction negative": (dict(extra="fix dmg all sph/damage strength 1 4000 "
+                                            "energy 1 0.5 split fixed 0 friction -0.5"),
+                                 r"Fix sph/damage: friction -0\.5 must be a friction coefficient "
+                                 r">= 0"),
     "damage split with the paper's rule": (dict(extra="fix dmg all sph/damage model brittle "
                                                        "strength 1 4000 split fixed 0"),
                                            r"'split' belongs to model softening"),

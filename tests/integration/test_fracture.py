@@ -357,7 +357,8 @@ def test_nonlocal_onset_waits_for_a_loaded_volume(dim, model):
 # --- fixed cracks (fix sph/damage split fixed) ----------------------------------------------
 
 # the moving block of test_mpi.py, cracked by a low strength, its cracks fixed
-FIXED_CRACKS = "fix damage soil sph/damage strength 1 1000 energy 1 1e-3 split fixed @RETENTION@"
+FIXED_CRACKS = ("fix damage soil sph/damage strength 1 1000 energy 1 1e-3 "
+                "split fixed @RETENTION@ friction @FRICTION@")
 FIXED_CRACK_BLOCK = MOVING_BLOCK.replace("@PAIR_EXTRA@", "").replace("${damage}", FIXED_CRACKS) + """
 compute         s soil property/atom sxx syy szz sxy sxz syz &
                 sxx_eff syy_eff szz_eff sxy_eff sxz_eff syz_eff damage
@@ -391,11 +392,14 @@ def crack_openings(local, damage, lame, p_wave, youngs):
     raise AssertionError("no set of open planes satisfies the complementarity")
 
 
-def carried_by_fixed_cracks(effective, frames, retention, dim=3, youngs=4e6, poisson=0.2):
+def carried_by_fixed_cracks(effective, frames, retention, friction, dim=3, youngs=4e6,
+                            poisson=0.2):
     """The carried stress of doc/fix_sph_damage.rst's split fixed, written apart from the
     package: per atom, the effective stress in the frame (n1, n2, n1 x n2), the openings'
-    strains taken off it (sigma_ll - lambda sum e - 2 G e_l), the shear between two planes
-    times 1 - (1 - beta) max(d) of the open ones, back to the lab."""
+    strains taken off it (sigma_ll - lambda sum e - 2 G e_l); between two planes the shear
+    that both let through, each plane of damage d letting through tau - d ((1 - beta) tau -
+    h), h the part of (1 - beta) tau its faces hold by friction, |h| <= mu p with p the
+    pressure across it (0 when open); back to the lab."""
     lame = youngs * poisson / ((1 + poisson) * (1 - 2 * poisson))
     shear = youngs / (2 * (1 + poisson))
     out = np.empty_like(effective)
@@ -408,23 +412,31 @@ def carried_by_fixed_cracks(effective, frames, retention, dim=3, youngs=4e6, poi
         local = n @ sigma @ n.T
         damage = np.where(np.arange(3) < dim, f[6:9], 0.0)
         e = crack_openings(local, damage, lame, lame + 2 * shear, youngs)
-        d_open = np.where(e > 0.0, damage, 0.0)
-        keep = 1.0 - (1.0 - retention) * np.maximum.outer(d_open, d_open)
-        carried = local * keep
+        carried = local.copy()
         carried[np.diag_indices(3)] = np.diag(local) - lame * e.sum() - 2 * shear * e
+        pressure = np.maximum(-np.diag(carried), 0.0)
+        for p, q in ((0, 1), (0, 2), (1, 2)):
+            tau = local[p, q]
+            let_through = []
+            for k in (p, q):
+                sliding = (1.0 - retention) * tau
+                grip = friction * pressure[k]
+                let_through.append(tau - damage[k] * (sliding - np.clip(sliding, -grip, grip)))
+            carried[p, q] = carried[q, p] = min(let_through, key=abs)
         carried = n.T @ carried @ n
         out[a] = [carried[0, 0], carried[1, 1], carried[2, 2], carried[0, 1], carried[0, 2],
                   carried[1, 2]]
     return out
 
 
-@pytest.mark.parametrize("retention", [0.0, 0.4])
-def test_fixed_cracks_carry_the_stress_of_their_frames(lmp_run, retention):
+@pytest.mark.parametrize("retention,friction", [(0.0, 0.0), (0.4, 0.0), (0.0, 0.6)])
+def test_fixed_cracks_carry_the_stress_of_their_frames(lmp_run, retention, friction):
     """Under split fixed the stress a particle carries (the sxx ... syz outputs, the stress
     the pair uses) is its effective stress split in its crack frame, as the doc page writes
     it; the frames (f_damage[1..9]) are orthonormal, their damages in [0, 1], and a
     particle's damage is that of its most damaged plane."""
-    lmp_run.script(FIXED_CRACK_BLOCK.replace("@RETENTION@", str(retention)),
+    lmp_run.script(FIXED_CRACK_BLOCK.replace("@RETENTION@", str(retention))
+                   .replace("@FRICTION@", str(friction)),
                    variables={"newton": "on", "px": "*", "py": "*", "pz": "*", "correction": "yes"})
     _, _, data = last_frame(lmp_run.workdir / "final.dump")
     carried = np.column_stack([data[f"c_s[{k}]"] for k in range(1, 7)])
@@ -442,7 +454,13 @@ def test_fixed_cracks_carry_the_stress_of_their_frames(lmp_run, retention):
     assert np.abs(np.einsum("ij,ij->i", n1, n2)).max() < 1e-12
     assert np.all((frames[:, 6:9] >= 0.0) & (frames[:, 6:9] <= 1.0))
     assert np.array_equal(damage, frames[:, 6:9].max(axis=1))
-    reference = carried_by_fixed_cracks(effective, frames, retention)
+    reference = carried_by_fixed_cracks(effective, frames, retention, friction)
     assert np.abs(carried - reference).max() <= 1e-9 * np.abs(effective).max()
+    if friction > 0.0:
+        # cracks pressed shut in the block: their friction holds shear that slides without it
+        frictionless = carried_by_fixed_cracks(effective, frames, retention, 0.0)
+        held = np.abs(reference - frictionless).max(axis=1)
+        print(f"friction holds shear in {(held > 0.0).sum()} particles, at most {held.max():.3g}")
+        assert held.max() > 1e-3 * np.abs(effective).max()
     # the split changed something: cracked particles carry less than their effective stress
     assert np.abs(carried - effective)[cracked].max() > 0.1 * np.abs(effective).max()

@@ -246,7 +246,8 @@ STYLES = {
                 ("energy", Keyword("energy")),
                 ("*", Types("types")), ("0.5", Real("energy", lo=0.0)),
                 ("split", Keyword("split")), ("fixed", Word("split", "fixed")),
-                ("0.3", Real("retention", 0.0, 1.0, False, False))]),
+                ("0.3", Real("retention", 0.0, 1.0, False, False)),
+                ("friction", Keyword("friction")), ("0.5", Real("friction", lo=0.0, lo_open=False))]),
     "fix sph/damage brittle": dict(
         style="sph/damage", before=PAIR + INTEGRATE, after=RUN,
         tokens=[("fix", Fixed("command")), ("dmg", Fixed("ID")), ("all", Fixed("group")),

@@ -1,7 +1,7 @@
 // Unit tests of the fixed orthogonal cracks (sph_fixed_crack.h): a plane pulled in uniaxial
 // tension follows the band's law, the openings as strains against a strain-space reference,
-// an open crack across a stretch carries nothing, closed cracks, the shear retention,
-// rotation, the frame turned by the material's spin, and the softening of each plane on its
+// an open crack across a stretch carries nothing, closed cracks and their faces' friction,
+// the stress continuous as a crack shuts, the shear retention, rotation, the frame turned by the material's spin, and the softening of each plane on its
 // own normal stress.
 
 #include "sph_damage.h"
@@ -99,7 +99,7 @@ TEST(FixedCrack, UniaxialTensionFollowsTheBandsLaw)
           stress_of_strain(R, eps, effective, lame, mu);
           for (int k = 0; k < CRACK_FRAME_SIZE; k++) trial[k] = frame[k];
           soften_fixed_cracks<3>(band, skeleton, effective, trial, HUGE_VAL);
-          degrade_fixed_cracks<3>(effective, trial, 0.0, skeleton, nominal);
+          degrade_fixed_cracks<3>(effective, trial, CrackFaces{0.0, 0.0}, skeleton, nominal);
           // the lateral stress grows with the lateral strain
           if (component(nominal, R, 1, 1) > 0.0)
             hi = lateral;
@@ -134,7 +134,7 @@ TEST(FixedCrack, OpeningsMeetTheirConditions)
     double effective[6], frame[CRACK_FRAME_SIZE], nominal[6];
     stress_of_strain(R, strain, effective, lame, mu);
     frame_of(R, d[0], d[1], d[2], frame);
-    degrade_fixed_cracks<3>(effective, frame, 1.0, skeleton, nominal);
+    degrade_fixed_cracks<3>(effective, frame, CrackFaces{1.0, 0.0}, skeleton, nominal);
     // the elastic strain of the carried stress, in the frame: (sigma - lambda tr / (3 lambda
     // + 2 mu) I) / (2 mu)
     double local[3][3];
@@ -177,7 +177,7 @@ TEST(FixedCrack, OpeningIsAStrainOfItsOwn)
     const double beta = 0.25;
     double frame[CRACK_FRAME_SIZE], nominal[6];
     frame_of(R, d, 0.0, 0.0, frame);
-    degrade_fixed_cracks<3>(effective, frame, beta, planes, nominal);
+    degrade_fixed_cracks<3>(effective, frame, CrackFaces{beta, 0.0}, planes, nominal);
     const double k = (1.0 - d) * E / d;
     double lo = 0.0, hi = strain[0][0];
     for (int bisection = 0; bisection < 200; bisection++) {
@@ -217,27 +217,70 @@ TEST(FixedCrack, OpenCrackAcrossAStretchCarriesNothing)
   double effective[6], frame[CRACK_FRAME_SIZE], nominal[6];
   stress_of_strain(R, stretch, effective);
   frame_of(R, 1.0, 0.0, 0.0, frame);
-  degrade_fixed_cracks<3>(effective, frame, 0.0, planes, nominal);
+  degrade_fixed_cracks<3>(effective, frame, CrackFaces{0.0, 0.0}, planes, nominal);
   for (int c = 0; c < 6; c++) EXPECT_NEAR(nominal[c], 0.0, 1e-9 * largest_abs(effective)) << c;
-  degrade_fixed_cracks<3>(effective, frame, 1.0, planes, nominal);
+  degrade_fixed_cracks<3>(effective, frame, CrackFaces{1.0, 0.0}, planes, nominal);
   EXPECT_NEAR(component(nominal, R, 0, 1), 2.0 * MU * 1e-4, 1e-9 * largest_abs(effective));
   EXPECT_NEAR(component(nominal, R, 1, 1), 0.0, 1e-9 * largest_abs(effective));
 }
 
-// A crack pressed shut carries its compression and its shear in full, however damaged.
-TEST(FixedCrack, ClosedCrackCarriesEverything)
+// A crack pressed shut carries its compression in full, and its faces hold the shear by
+// friction up to mu times that pressure: with no limit to the friction, everything.
+TEST(FixedCrack, ClosedCrackHoldsShearByFriction)
 {
   const double axis[3] = {0.0, 0.0, 1.0};
   double R[3][3];
   rotation(axis, 0.3, R);
   const double effective[6] = {-3e3, 1e3, 0.0, 0.5e3, 0.0, 0.0};
   // plane 1 of the frame sees compression, and shear
-  ASSERT_LT(component(effective, R, 0, 0), 0.0);
-  ASSERT_GT(std::fabs(component(effective, R, 0, 1)), 100.0);
+  const double pressure = -component(effective, R, 0, 0), tau = component(effective, R, 0, 1);
+  ASSERT_GT(pressure, 0.0);
+  ASSERT_GT(std::fabs(tau), 100.0);
   double frame[CRACK_FRAME_SIZE], nominal[6];
   frame_of(R, 1.0, 0.0, 0.0, frame);
-  degrade_fixed_cracks<3>(effective, frame, 0.0, planes, nominal);
+  degrade_fixed_cracks<3>(effective, frame, CrackFaces{0.0, HUGE_VAL}, planes, nominal);
   for (int c = 0; c < 6; c++) EXPECT_NEAR(nominal[c], effective[c], 1e-9) << c;
+
+  // a friction that slips: the shear falls to mu p, all else stays
+  const double mu = 0.05;
+  ASSERT_LT(mu * pressure, 0.5 * std::fabs(tau));
+  degrade_fixed_cracks<3>(effective, frame, CrackFaces{0.0, mu}, planes, nominal);
+  for (int a = 0; a < 3; a++)
+    for (int b = a; b < 3; b++) {
+      const double expected = a == 0 && b == 1 ? std::copysign(mu * pressure, tau)
+                                               : component(effective, R, a, b);
+      EXPECT_NEAR(component(nominal, R, a, b), expected, 1e-9) << a << b;
+    }
+  // a retention keeps its share of the shear, and the friction holds of the rest
+  degrade_fixed_cracks<3>(effective, frame, CrackFaces{0.4, mu}, planes, nominal);
+  EXPECT_NEAR(component(nominal, R, 0, 1), 0.4 * tau + std::copysign(mu * pressure, tau), 1e-9);
+}
+
+// The carried stress is continuous as a crack shuts: the shear an open crack let slide is
+// no strain its faces give back once they touch.  (Faces that carried the effective
+// stress's shear in full once shut gave it back within a step, the kick that threw cracked
+// particles off the mould's top.)
+TEST(FixedCrack, StressIsContinuousAsACrackShuts)
+{
+  const double axis[3] = {0.3, -1.0, 0.6};
+  double R[3][3];
+  rotation(axis, 0.9, R);
+  // in the frame: a large shear slid through by the open crack, and across it a normal
+  // strain that passes through zero
+  for (const double d : {1.0, 0.7}) {
+    double carried[2][6];
+    const double sign[2] = {1.0, -1.0};
+    for (int side = 0; side < 2; side++) {
+      const double strain[3][3] = {{sign[side] * 1e-9, 0.03, 0.0}, {0.03, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+      double effective[6], frame[CRACK_FRAME_SIZE];
+      stress_of_strain(R, strain, effective);
+      frame_of(R, d, 0.0, 0.0, frame);
+      degrade_fixed_cracks<3>(effective, frame, CrackFaces{0.0, 0.6}, planes, carried[side]);
+    }
+    const double shear = 2.0 * MU * 0.03;
+    for (int c = 0; c < 6; c++)
+      EXPECT_NEAR(carried[0][c], carried[1][c], 1e-6 * shear) << d << " " << c;
+  }
 }
 
 // The split turns with the frame: rotating the stress and the frame together rotates the
@@ -252,7 +295,7 @@ TEST(FixedCrack, RotatesWithTheFrame)
   const double effective[6] = {5e3, -1e3, 2e3, 1.2e3, -0.7e3, 0.4e3};
   double frame[CRACK_FRAME_SIZE], nominal[6];
   frame_of(R, 0.8, 0.3, 0.0, frame);
-  degrade_fixed_cracks<3>(effective, frame, 0.5, planes, nominal);
+  degrade_fixed_cracks<3>(effective, frame, CrackFaces{0.5, 0.6}, planes, nominal);
 
   // Q s Q^T and the frame Q R
   double QR[3][3];
@@ -265,7 +308,7 @@ TEST(FixedCrack, RotatesWithTheFrame)
   turned(Q, effective, turned_effective);
   turned(Q, nominal, turned_nominal);
   frame_of(QR, 0.8, 0.3, 0.0, frame_turned);
-  degrade_fixed_cracks<3>(turned_effective, frame_turned, 0.5, planes, nominal_turned);
+  degrade_fixed_cracks<3>(turned_effective, frame_turned, CrackFaces{0.5, 0.6}, planes, nominal_turned);
   for (int c = 0; c < 6; c++) EXPECT_NEAR(nominal_turned[c], turned_nominal[c], 1e-9 * 5e3) << c;
 }
 
@@ -287,7 +330,7 @@ TEST(FixedCrack, FrameTurnsWithTheMaterialsSpin)
   double effective[6], frame[CRACK_FRAME_SIZE], carried[6];
   rotated_diagonal(lambda, R0, effective);
   frame_of(R, 0.6, 0.2, 0.0, frame);    // a frame at an angle to the principal axes
-  degrade_fixed_cracks<3>(effective, frame, 0.3, planes, carried);
+  degrade_fixed_cracks<3>(effective, frame, CrackFaces{0.3, 0.6}, planes, carried);
 
   const double omega = 5.0, pi = 3.14159265358979323846;
   const int steps = 2000;
@@ -314,7 +357,7 @@ TEST(FixedCrack, FrameTurnsWithTheMaterialsSpin)
   for (int k = 0; k < 3; k++) EXPECT_EQ(frame[PLANE_DAMAGE + k], k == 0 ? 0.6 : k == 1 ? 0.2 : 0.0);
 
   double carried_now[6], expected[6];
-  degrade_fixed_cracks<3>(effective, frame, 0.3, planes, carried_now);
+  degrade_fixed_cracks<3>(effective, frame, CrackFaces{0.3, 0.6}, planes, carried_now);
   turned(Rt, carried, expected);
   for (int c = 0; c < 6; c++) EXPECT_NEAR(carried_now[c], expected[c], 1e-9 * 6e3) << c;
 }
@@ -374,7 +417,7 @@ TEST(FixedCrack, EachPlaneSoftensOnItsOwnNormalStress)
   EXPECT_EQ(frame[PLANE_DAMAGE + 1], 0.0);
   EXPECT_NEAR(step.damage, d1, 1e-12);
   double nominal[6];
-  degrade_fixed_cracks<3>(effective, frame, 1.0, planes, nominal);
+  degrade_fixed_cracks<3>(effective, frame, CrackFaces{1.0, 0.0}, planes, nominal);
   EXPECT_NEAR(component(nominal, R, 0, 0), band.stress(linear_history(5e3, 0.02, 1e-3)), 1e-8);
 
   // the tension then turns to the frame's second normal and grows past the strength: that
@@ -387,7 +430,7 @@ TEST(FixedCrack, EachPlaneSoftensOnItsOwnNormalStress)
   EXPECT_NEAR(frame[PLANE_DAMAGE], d1, 1e-14);
   EXPECT_NEAR(frame[PLANE_DAMAGE + 1], band.damage(kappa2), 1e-12);
   EXPECT_NEAR(step.damage, std::fmax(d1, band.damage(kappa2)), 1e-12);
-  degrade_fixed_cracks<3>(effective, frame, 1.0, planes, nominal);
+  degrade_fixed_cracks<3>(effective, frame, CrackFaces{1.0, 0.0}, planes, nominal);
   EXPECT_NEAR(component(nominal, R, 1, 1), band.stress(kappa2), 1e-8);
 
   // under a bound each plane grows by at most one step's increment past the damage whose
@@ -399,7 +442,7 @@ TEST(FixedCrack, EachPlaneSoftensOnItsOwnNormalStress)
   const double M = LAME + 2.0 * MU;
   const double at_strength = E / (E + SIGMA_T * M / (5e3 - SIGMA_T));
   EXPECT_NEAR(slow[PLANE_DAMAGE], at_strength, 1e-14);
-  degrade_fixed_cracks<3>(effective, slow, 1.0, planes, nominal);
+  degrade_fixed_cracks<3>(effective, slow, CrackFaces{1.0, 0.0}, planes, nominal);
   EXPECT_NEAR(component(nominal, R, 0, 0), SIGMA_T, 1e-8);
 }
 
@@ -422,7 +465,7 @@ TEST(FixedCrack, PlaneStrainCracksInPlaneOnly)
   const double kappa = linear_history(largest, 0.02, 1e-3);
   EXPECT_NEAR(frame[PLANE_DAMAGE], band.damage(kappa), 1e-12);
   double nominal[6];
-  degrade_fixed_cracks<2>(effective, frame, 0.0, planes, nominal);
+  degrade_fixed_cracks<2>(effective, frame, CrackFaces{0.0, 0.0}, planes, nominal);
   // on the law: carried s(kappa) at the opening kappa - s / E
   const double opening = kappa - band.stress(kappa) / E;
   EXPECT_NEAR(nominal[ZZ], effective[ZZ] - LAME * opening, 1e-8);
