@@ -1,8 +1,8 @@
 // Unit tests of the fixed orthogonal cracks (sph_fixed_crack.h): a plane pulled in uniaxial
 // tension follows the band's law, the openings as strains against a strain-space reference,
 // an open crack across a stretch carries nothing, closed cracks and their faces' friction,
-// the stress continuous as a crack shuts, the shear retention, rotation, the frame turned by the material's spin, and the softening of each plane on its
-// own normal stress.
+// the stress continuous as a crack shuts, the shear retention, rotation, the frame turned by
+// the material's spin, and the softening of each plane on its own normal stress.
 
 #include "sph_damage.h"
 #include "sph_elastic.h"
@@ -271,7 +271,8 @@ TEST(FixedCrack, StressIsContinuousAsACrackShuts)
     double carried[2][6];
     const double sign[2] = {1.0, -1.0};
     for (int side = 0; side < 2; side++) {
-      const double strain[3][3] = {{sign[side] * 1e-9, 0.03, 0.0}, {0.03, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+      const double strain[3][3] = {
+          {sign[side] * 1e-9, 0.03, 0.0}, {0.03, 0.0, 0.0}, {0.0, 0.0, 0.0}};
       double effective[6], frame[CRACK_FRAME_SIZE];
       stress_of_strain(R, strain, effective);
       frame_of(R, d, 0.0, 0.0, frame);
@@ -308,7 +309,8 @@ TEST(FixedCrack, RotatesWithTheFrame)
   turned(Q, effective, turned_effective);
   turned(Q, nominal, turned_nominal);
   frame_of(QR, 0.8, 0.3, 0.0, frame_turned);
-  degrade_fixed_cracks<3>(turned_effective, frame_turned, CrackFaces{0.5, 0.6}, planes, nominal_turned);
+  degrade_fixed_cracks<3>(turned_effective, frame_turned, CrackFaces{0.5, 0.6}, planes,
+                          nominal_turned);
   for (int c = 0; c < 6; c++) EXPECT_NEAR(nominal_turned[c], turned_nominal[c], 1e-9 * 5e3) << c;
 }
 
