@@ -13,7 +13,8 @@
 // (law hold), or slows to R over the ratio of its rate (law scale, sph_control.h).  With
 // 'steady M' the kinetic energy counted is that of the motion departing from each atom's
 // running mean velocity over M: a layer that slips on its base at the rate its shrinkage
-// drives is in equilibrium, though it moves.
+// drives is in equilibrium, though it moves.  With 'smooth S' the rate follows the law's
+// share over S, so that the rate does not beat with the ringing it measures.
 
 #include "fix_sph_shrink.h"
 
@@ -29,6 +30,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -39,20 +41,22 @@ constexpr double DEFAULT_TARGET_STRAIN = 0.05;    // the paper's 5 % contraction
 constexpr int DEFAULT_CHECK_EVERY = 10;           // steps between the control's checks
 enum { APPLIED = 0, ENERGY_RATIO, HELD_SHARE, FORCED_RESUMES, NVALUES };
 constexpr int NSTATE = 8;    // restart values
+// hold_start while no hold runs (simulated time may be negative, so no time can mark it)
+constexpr double NO_HOLD = std::numeric_limits<double>::quiet_NaN();
 }    // namespace
 
 /* ----------------------------------------------------------------------
    fix ID group sph/shrink ramp steps N | ramp time T [strain eps] [rule paper|eigenstrain]
-       [control kinetic R [every N] [hold T] [law hold|scale] [steady M]]
+       [control kinetic R [every N] [hold T] [law hold|scale] [steady M] [smooth S]]
 ------------------------------------------------------------------------- */
 
 FixSPHShrink::FixSPHShrink(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), target_strain(DEFAULT_TARGET_STRAIN), ramp_by_time(0), ramp_length(0.0),
     rule(ShrinkageRule::PAPER), started(0), ramp_start(0.0), applied_strain(0.0),
     kinetic_ratio(0.0), check_every(DEFAULT_CHECK_EVERY), max_hold(-1.0), law(ControlLaw::HOLD),
-    withheld(0.0), hold_start(0.0), last_ratio(0.0), steps_held(0.0), steps_loaded(0.0),
-    forced_resumes(0.0), steady_memory(0.0), mean_velocity(nullptr), increment_step(-1),
-    step_increment(0.0), pair(nullptr)
+    withheld(0.0), hold_start(NO_HOLD), last_ratio(0.0), steps_held(0.0), steps_loaded(0.0),
+    forced_resumes(0.0), steady_memory(0.0), smoothing(0.0), mean_velocity(nullptr),
+    increment_step(-1), step_increment(0.0), pair(nullptr)
 {
   int iarg = 3;
   while (iarg < narg) {
@@ -117,6 +121,14 @@ FixSPHShrink::FixSPHShrink(LAMMPS *lmp, int narg, char **arg) :
           steady_memory = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
           if (!(steady_memory > 0.0) || !std::isfinite(steady_memory))
             error->all(FLERR, "Fix sph/shrink: control steady {} must be > 0", arg[iarg + 1]);
+          iarg += 2;
+        } else if (strcmp(arg[iarg], "smooth") == 0) {
+          if (iarg + 2 > narg)
+            utils::missing_cmd_args(FLERR, "fix sph/shrink control smooth", error);
+          smoothing = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+          if (!(smoothing >= 0.0) || !std::isfinite(smoothing))
+            error->all(FLERR, "Fix sph/shrink: control smooth {} must be >= 0 (0: none)",
+                       arg[iarg + 1]);
           iarg += 2;
         } else {
           break;
@@ -207,6 +219,10 @@ void FixSPHShrink::init()
                    "Fix sph/shrink {}: control kinetic {} every {} steps, law {}, holds of "
                    "at most {:.6g} time units\n",
                    id, kinetic_ratio, check_every, control_law_name(law), max_hold);
+  if (kinetic_ratio > 0.0 && smoothing > 0.0)
+    utils::logmesg(lmp,
+                   "Fix sph/shrink {}: the rate follows the law's share over {:.6g} time units\n",
+                   id, smoothing);
   if (steady_memory > 0.0) {
     utils::logmesg(lmp,
                    "Fix sph/shrink {}: kinetic energy of the departure from each atom's "
@@ -317,19 +333,18 @@ void FixSPHShrink::end_of_step()
   update_mean_velocity();
   // a crack that runs at a bounded speed releases little kinetic energy: the load waits for
   // it to arrest, as it would at a fixed moisture
-  const double share = cracks_running() ? 1.0 : withheld_share(law, last_ratio, kinetic_ratio);
+  double share = cracks_running() ? 1.0 : withheld_share(law, last_ratio, kinetic_ratio);
   if (share == 0.0) {
-    withheld = 0.0;
-  } else if (withheld == 0.0) {
-    withheld = share;
+    hold_start = NO_HOLD;
+  } else if (std::isnan(hold_start)) {
     hold_start = now();
   } else if (now() - hold_start > max_hold) {
     // a layer that never comes to rest (loose pieces moving) must not stop the drying
-    withheld = 0.0;
+    share = 0.0;
+    hold_start = NO_HOLD;
     forced_resumes += 1.0;
-  } else {
-    withheld = share;
   }
+  withheld = lagged_share(withheld, share, check_every * update->dt, smoothing);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -386,7 +401,8 @@ void FixSPHShrink::restart(char *buf)
   ramp_start = state[1];
   applied_strain = state[2];
   withheld = state[3];    // 0 or 1 in files written before the scaled law
-  hold_start = state[4];
+  // files written before the smoothing marked no hold by nothing withheld
+  hold_start = withheld == 0.0 ? NO_HOLD : state[4];
   steps_held = state[5];
   steps_loaded = state[6];
   forced_resumes = state[7];

@@ -68,12 +68,14 @@ class FixSPHShrink : public Fix {
   double max_hold;
   SPHSoil::ControlLaw law;
   double withheld;      // share of the ramp's rate withheld until the next check
-  double hold_start;    // time at which the present hold began
+  double hold_start;    // time at which the present hold began, NaN while none runs
   double last_ratio;    // kinetic over strain energy at the last check
   double steps_held, steps_loaded, forced_resumes;
   // 'steady M': the kinetic energy is that of each atom's departure from its running mean
   // velocity over M time units, sampled at the checks (0: of the whole velocity)
   double steady_memory;
+  // 'smooth S': the withheld share moves to the law's over S time units (0: at once)
+  double smoothing;
   double **mean_velocity;
   bigint increment_step;    // step whose increment was last handed out
   double step_increment;

@@ -53,6 +53,18 @@ namespace SPHSoil {
     return interval < memory ? interval / memory : 1.0;
   }
 
+  // the share withheld after a check whose law asks for 'target', with the share moving
+  // to it over 'smoothing' time units (a first-order lag sampled every 'interval'; 0: at
+  // once).  The check samples a ratio that swings twice per period of the layer's slowest
+  // ringing; a rate that follows each sample drives that ringing at its own frequency, and a
+  // step of the rate is itself a shock to the layer.  A lag longer than the ringing's period
+  // loads with the ratio's mean instead.
+  inline double lagged_share(double previous, double target, double interval, double smoothing)
+  {
+    if (!(smoothing > 0.0)) return target;
+    return previous + running_mean_weight(interval, smoothing) * (target - previous);
+  }
+
 }    // namespace SPHSoil
 }    // namespace LAMMPS_NS
 

@@ -110,6 +110,12 @@ CASES = {
     "shrink control steady negative": (dict(extra="fix dry all sph/shrink ramp steps 10 control "
                                                   "kinetic 0.01 steady -1e-3"),
                                        r"Fix sph/shrink: control steady -1e-3 must be > 0"),
+    "shrink control smooth negative": (dict(extra="fix dry all sph/shrink ramp steps 10 control "
+                                                  "kinetic 0.01 smooth -1e-3"),
+                                       r"Fix sph/shrink: control smooth -1e-3 must be >= 0"),
+    "shrink control smooth not a number": (dict(extra="fix dry all sph/shrink ramp steps 10 "
+                                                      "control kinetic 0.01 smooth nan"),
+                                           r"Expected floating point parameter instead of 'nan'"),
     "shrink without fix sph/solid": (dict(fix_style="nve", extra="fix dry all sph/shrink ramp steps 10"),
                                      r"(requires fix sph/solid|a run needs fix sph/solid)"),
     # fix sph/damage

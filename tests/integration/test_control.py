@@ -82,6 +82,40 @@ def test_each_law_withholds_what_it_says(lmp_run, law):
 
 
 @pytest.mark.parametrize("law", ["hold", "scale"])
+def test_smoothed_rate_follows_the_law_as_a_first_order_lag(lmp_run, law):
+    """Under 'smooth S' the share withheld moves to the law's share by EVERY dt / S of the
+    way at each check (here S = 40 dt, an eighth of the way), so the rate no longer jumps
+    with each check's ratio; the ratios the run reports give the shrinkage it must apply."""
+    text = (STRIP.replace("law @LAW@", f"law {law} smooth $(36*f_integrate)")
+            .replace("custom step f_dry f_dry[2] f_dry[3]", "custom step dt f_dry f_dry[2]"))
+    lmp_run.script(text, name=f"in.smooth_{law}", log=f"log.smooth_{law}")
+    thermo = thermo_runs(lmp_run.workdir / f"log.smooth_{law}")[0]
+    applied, ratio, dt = thermo["f_dry"], thermo["f_dry[2]"], thermo["Dt"][0]
+    checked = ratio[1:-1]
+    if law == "hold":
+        asked = np.where(checked > RATIO, 1.0, 0.0)
+    else:
+        asked = 1.0 - np.minimum(1.0, RATIO / checked)
+    weight = EVERY * dt / (40.0 * dt)
+    withheld, left = 0.0, [1.0]
+    for share in asked:
+        withheld += weight * (share - withheld)
+        left.append(1.0 - withheld)
+    expected = EVERY * RAMP_STEP * np.array(left)
+    unsmoothed = EVERY * RAMP_STEP * np.concatenate(([1.0], 1.0 - asked))
+    grown = np.diff(applied)
+    print(f"law {law} smoothed: ratio from {ratio.min():.2e} to {ratio.max():.2e}, largest "
+          f"step of the rate {np.abs(np.diff(grown)).max() / (EVERY * RAMP_STEP):.3f} of the "
+          f"ramp's, unsmoothed {np.abs(np.diff(unsmoothed)).max() / (EVERY * RAMP_STEP):.3f}")
+    assert np.any(checked > RATIO) and np.any(checked < RATIO)
+    np.testing.assert_allclose(grown, expected, rtol=1e-9, atol=1e-20)
+    # the lag matters here: the law's own shares would have loaded otherwise
+    assert np.abs(grown - unsmoothed).max() > 0.2 * EVERY * RAMP_STEP
+    # and no check moves the rate by more than the lag's weight of the ramp's
+    assert np.abs(np.diff(grown)).max() <= weight * EVERY * RAMP_STEP * (1.0 + 1e-9)
+
+
+@pytest.mark.parametrize("law", ["hold", "scale"])
 def test_control_holds_while_a_crack_runs_at_a_bounded_speed(lmp_run, law):
     """The strip, shrunk past its strength with the damage's speed bounded: every check that
     finds a particle still cracking (fix sph/damage's output 5) holds the shrinkage until the

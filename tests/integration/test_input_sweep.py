@@ -217,7 +217,9 @@ STYLES = {
                 ("every", Keyword("every")), ("5", Integer("control every", lo=1, lo_open=False)),
                 ("hold", Keyword("hold")), ("1e-6", Real("control hold", lo=0.0)),
                 ("law", Keyword("law")), ("scale", Word("control law", "hold", "scale")),
-                ("steady", Keyword("steady")), ("2e-6", Real("control steady", lo=0.0))]),
+                ("steady", Keyword("steady")), ("2e-6", Real("control steady", lo=0.0)),
+                ("smooth", Keyword("smooth")),
+                ("4e-6", Real("control smooth", lo=0.0, lo_open=False))]),
     "fix sph/shrink time": dict(
         style="sph/shrink", before=PAIR + INTEGRATE, after=RUN,
         tokens=[("fix", Fixed("command")), ("dry", Fixed("ID")), ("all", Fixed("group")),

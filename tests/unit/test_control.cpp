@@ -103,3 +103,39 @@ TEST(RunningMean, RingingFasterThanTheMemoryIsCountedWhole)
   EXPECT_NEAR(largest_mean, 1.0 / std::sqrt(1.0 + std::pow(omega * memory, 2)), 2e-3);
   EXPECT_NEAR(largest_departure, 1.0 / std::sqrt(1.0 + std::pow(omega * memory, -2)), 2e-3);
 }
+
+TEST(LaggedShare, NoSmoothingTakesTheLawsShareAtOnce)
+{
+  EXPECT_EQ(lagged_share(0.0, 0.75, 1e-4, 0.0), 0.75);
+  EXPECT_EQ(lagged_share(0.75, 0.0, 1e-4, 0.0), 0.0);
+}
+
+TEST(LaggedShare, StepOfTheLawIsFollowedAsAFirstOrderLag)
+{
+  // after a step of the law's share from 0 to 1 the share withheld at t is 1 - (1 - w)^(t/dt),
+  // which tends to 1 - exp(-t / S) for small w = dt / S: 63 % after S, 95 % after 3 S
+  const double interval = 1e-5, smoothing = 2e-3;
+  double share = 0.0;
+  const int per_time = static_cast<int>(std::lround(smoothing / interval));
+  for (int k = 0; k < per_time; k++) share = lagged_share(share, 1.0, interval, smoothing);
+  EXPECT_NEAR(share, 1.0 - std::exp(-1.0), 2e-3);
+  for (int k = 0; k < 2 * per_time; k++) share = lagged_share(share, 1.0, interval, smoothing);
+  EXPECT_NEAR(share, 1.0 - std::exp(-3.0), 2e-3);
+  // and it stays within the law's range
+  EXPECT_LT(share, 1.0);
+  EXPECT_GT(lagged_share(0.2, 0.0, interval, smoothing), 0.0);
+}
+
+TEST(LaggedShare, ShareThatBeatsWithARingingIsLoadedWithItsMean)
+{
+  // the law's share swinging between 0 and 1 every other check (a ratio that crosses the limit
+  // twice per period of a fast ringing): the lagged share settles at its mean, 1/2, within
+  // w / 2 (the swing of a first-order lag fed a square wave of two samples)
+  const double interval = 1e-5, smoothing = 2e-3, weight = interval / smoothing;
+  double share = 0.0;
+  for (int k = 0; k < 4000; k++)
+    share = lagged_share(share, k % 2 ? 1.0 : 0.0, interval, smoothing);
+  EXPECT_NEAR(share, 0.5, 0.5 * weight + 1e-9);
+  // a smoothing shorter than the interval between checks is no smoothing
+  EXPECT_EQ(lagged_share(0.3, 1.0, 1e-3, 1e-4), 1.0);
+}
