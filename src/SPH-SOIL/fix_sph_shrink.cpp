@@ -333,7 +333,8 @@ void FixSPHShrink::end_of_step()
   update_mean_velocity();
   // a crack that runs at a bounded speed releases little kinetic energy: the load waits for
   // it to arrest, as it would at a fixed moisture
-  double share = cracks_running() ? 1.0 : withheld_share(law, last_ratio, kinetic_ratio);
+  const bool running = cracks_running();
+  double share = running ? 1.0 : withheld_share(law, last_ratio, kinetic_ratio);
   if (share == 0.0) {
     hold_start = NO_HOLD;
   } else if (std::isnan(hold_start)) {
@@ -344,7 +345,10 @@ void FixSPHShrink::end_of_step()
     hold_start = NO_HOLD;
     forced_resumes += 1.0;
   }
-  withheld = lagged_share(withheld, share, check_every * update->dt, smoothing);
+  // the running crack's hold is at once; the lag is for what the kinetic measure asks
+  withheld = running && share > 0.0
+      ? share
+      : lagged_share(withheld, share, check_every * update->dt, smoothing);
 }
 
 /* ---------------------------------------------------------------------- */

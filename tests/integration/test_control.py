@@ -115,22 +115,24 @@ def test_smoothed_rate_follows_the_law_as_a_first_order_lag(lmp_run, law):
     assert np.abs(np.diff(grown)).max() <= weight * EVERY * RAMP_STEP * (1.0 + 1e-9)
 
 
-@pytest.mark.parametrize("law", ["hold", "scale"])
-def test_control_holds_while_a_crack_runs_at_a_bounded_speed(lmp_run, law):
+@pytest.mark.parametrize("law, smooth", [("hold", False), ("scale", False), ("scale", True)])
+def test_control_holds_while_a_crack_runs_at_a_bounded_speed(lmp_run, law, smooth):
     """The strip, shrunk past its strength with the damage's speed bounded: every check that
     finds a particle still cracking (fix sph/damage's output 5) holds the shrinkage until the
-    next check, under either law; the checks that find none and the layer at rest load it
-    at the ramp's rate."""
+    next check, under either law and with the rate smoothed too (the hold is at once); the
+    checks that find none and the layer at rest load it at the ramp's rate (unsmoothed)."""
     cracking_strain = 4.0 * STRAIN
-    text = (STRIP.replace("@LAW@", law)
+    law_text = f"{law} smooth $(36*f_integrate)" if smooth else law
+    text = (STRIP.replace("@LAW@", law_text)
             .replace(f"strain {STRAIN}", f"strain {cracking_strain}")
             .replace("fix             weight", "fix             dmg soil sph/damage energy * 0.02 "
                      "speed 0.05\nfix             weight")
             .replace("thermo_style    custom step f_dry f_dry[2] f_dry[3]",
                      "thermo_style    custom step f_dry f_dry[2] f_dry[3] f_dmg[5] f_dmg[1]")
             .replace("run             600", f"run             {RAMP_STEPS}"))
-    lmp_run.script(text, name=f"in.cracking_{law}", log=f"log.cracking_{law}")
-    thermo = thermo_runs(lmp_run.workdir / f"log.cracking_{law}")[0]
+    name = f"cracking_{law}" + ("_smooth" if smooth else "")
+    lmp_run.script(text, name=f"in.{name}", log=f"log.{name}")
+    thermo = thermo_runs(lmp_run.workdir / f"log.{name}")[0]
     applied, ratio, cracking = thermo["f_dry"], thermo["f_dry[2]"], thermo["f_dmg[5]"]
     grown = np.diff(applied)
     held = cracking[1:-1] > 0
@@ -143,7 +145,12 @@ def test_control_holds_while_a_crack_runs_at_a_bounded_speed(lmp_run, law):
     assert np.all(grown[1:][held] == 0.0)
     assert np.sum(at_rest) >= 5
     ramp_rate = cracking_strain / RAMP_STEPS
-    np.testing.assert_allclose(grown[1:][at_rest], EVERY * ramp_rate, rtol=1e-9)
+    if smooth:
+        # the lag resumes the rate by an eighth of the ramp's per check at the most
+        assert np.all(grown <= EVERY * ramp_rate * (1.0 + 1e-9))
+        assert np.abs(np.diff(grown[1:][~held])).max() > 0.0
+    else:
+        np.testing.assert_allclose(grown[1:][at_rest], EVERY * ramp_rate, rtol=1e-9)
 
 
 def mould(lmp_run, law, name=None, **settings):
