@@ -41,8 +41,9 @@ constexpr double DEFAULT_TARGET_STRAIN = 0.05;    // the paper's 5 % contraction
 constexpr int DEFAULT_CHECK_EVERY = 10;           // steps between the control's checks
 enum { APPLIED = 0, ENERGY_RATIO, HELD_SHARE, FORCED_RESUMES, NVALUES };
 constexpr int NSTATE = 8;    // restart values
-// hold_start while no hold runs (simulated time may be negative, so no time can mark it)
-constexpr double NO_HOLD = std::numeric_limits<double>::quiet_NaN();
+// hold_start while no hold runs: no simulated time (a sentinel that survives fast-math,
+// unlike a NaN)
+constexpr double NO_HOLD = -std::numeric_limits<double>::max();
 }    // namespace
 
 /* ----------------------------------------------------------------------
@@ -337,7 +338,7 @@ void FixSPHShrink::end_of_step()
   double share = running ? 1.0 : withheld_share(law, last_ratio, kinetic_ratio);
   if (share == 0.0) {
     hold_start = NO_HOLD;
-  } else if (std::isnan(hold_start)) {
+  } else if (hold_start == NO_HOLD) {
     hold_start = now();
   } else if (now() - hold_start > max_hold) {
     // a layer that never comes to rest (loose pieces moving) must not stop the drying
@@ -369,7 +370,7 @@ double FixSPHShrink::compute_scalar()
 
 /* ----------------------------------------------------------------------
    1: shrinkage applied, 2: kinetic over strain energy at the last check,
-   3: share of the loading rate withheld (of the steps held, under law hold),
+   3: share of the loading rate withheld (of the steps held, under law hold unsmoothed),
    4: holds cut short by the hold limit
 ------------------------------------------------------------------------- */
 

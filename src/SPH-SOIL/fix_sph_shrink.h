@@ -68,7 +68,7 @@ class FixSPHShrink : public Fix {
   double max_hold;
   SPHSoil::ControlLaw law;
   double withheld;      // share of the ramp's rate withheld until the next check
-  double hold_start;    // time at which the present hold began, NaN while none runs
+  double hold_start;    // time at which the present hold began, NO_HOLD while none runs
   double last_ratio;    // kinetic over strain energy at the last check
   double steps_held, steps_loaded, forced_resumes;
   // 'steady M': the kinetic energy is that of each atom's departure from its running mean

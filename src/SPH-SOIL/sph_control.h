@@ -61,8 +61,9 @@ namespace SPHSoil {
   // loads with the ratio's mean instead.
   inline double lagged_share(double previous, double target, double interval, double smoothing)
   {
-    if (!(smoothing > 0.0)) return target;
-    return previous + running_mean_weight(interval, smoothing) * (target - previous);
+    // exactly the target where the lag is no longer than a check's interval
+    if (!(interval < smoothing)) return target;
+    return previous + (interval / smoothing) * (target - previous);
   }
 
 }    // namespace SPHSoil

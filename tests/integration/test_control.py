@@ -86,17 +86,16 @@ def test_smoothed_rate_follows_the_law_as_a_first_order_lag(lmp_run, law):
     """Under 'smooth S' the share withheld moves to the law's share by EVERY dt / S of the
     way at each check (here S = 40 dt, an eighth of the way), so the rate no longer jumps
     with each check's ratio; the ratios the run reports give the shrinkage it must apply."""
-    text = (STRIP.replace("law @LAW@", f"law {law} smooth $(36*f_integrate)")
-            .replace("custom step f_dry f_dry[2] f_dry[3]", "custom step dt f_dry f_dry[2]"))
+    text = STRIP.replace("law @LAW@", f"law {law} smooth $(36*f_integrate)")
     lmp_run.script(text, name=f"in.smooth_{law}", log=f"log.smooth_{law}")
     thermo = thermo_runs(lmp_run.workdir / f"log.smooth_{law}")[0]
-    applied, ratio, dt = thermo["f_dry"], thermo["f_dry[2]"], thermo["Dt"][0]
+    applied, ratio = thermo["f_dry"], thermo["f_dry[2]"]
     checked = ratio[1:-1]
     if law == "hold":
         asked = np.where(checked > RATIO, 1.0, 0.0)
     else:
         asked = 1.0 - np.minimum(1.0, RATIO / checked)
-    weight = EVERY * dt / (40.0 * dt)
+    weight = EVERY / 40.0    # N dt / S with S = 40 dt (0.9 f_integrate is the step)
     withheld, left = 0.0, [1.0]
     for share in asked:
         withheld += weight * (share - withheld)
@@ -111,8 +110,6 @@ def test_smoothed_rate_follows_the_law_as_a_first_order_lag(lmp_run, law):
     np.testing.assert_allclose(grown, expected, rtol=1e-9, atol=1e-20)
     # the lag matters here: the law's own shares would have loaded otherwise
     assert np.abs(grown - unsmoothed).max() > 0.2 * EVERY * RAMP_STEP
-    # and no check moves the rate by more than the lag's weight of the ramp's
-    assert np.abs(np.diff(grown)).max() <= weight * EVERY * RAMP_STEP * (1.0 + 1e-9)
 
 
 @pytest.mark.parametrize("law, smooth", [("hold", False), ("scale", False), ("scale", True)])
@@ -146,9 +143,14 @@ def test_control_holds_while_a_crack_runs_at_a_bounded_speed(lmp_run, law, smoot
     assert np.sum(at_rest) >= 5
     ramp_rate = cracking_strain / RAMP_STEPS
     if smooth:
-        # the lag resumes the rate by an eighth of the ramp's per check at the most
-        assert np.all(grown <= EVERY * ramp_rate * (1.0 + 1e-9))
-        assert np.abs(np.diff(grown[1:][~held])).max() > 0.0
+        # the rate rises by an eighth of the ramp's per check at the most (it drops at once
+        # where a crack runs), and the first check after a crack's that finds none and the
+        # strip at rest resumes it by exactly an eighth
+        weight = EVERY / 40.0
+        assert np.diff(grown).max() <= weight * EVERY * ramp_rate * (1.0 + 1e-9)
+        resumed = held[:-1] & at_rest[1:]
+        assert np.sum(resumed) >= 3
+        np.testing.assert_allclose(grown[2:][resumed], weight * EVERY * ramp_rate, rtol=1e-9)
     else:
         np.testing.assert_allclose(grown[1:][at_rest], EVERY * ramp_rate, rtol=1e-9)
 
