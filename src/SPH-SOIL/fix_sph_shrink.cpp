@@ -220,10 +220,16 @@ void FixSPHShrink::init()
                    "Fix sph/shrink {}: control kinetic {} every {} steps, law {}, holds of "
                    "at most {:.6g} time units\n",
                    id, kinetic_ratio, check_every, control_law_name(law), max_hold);
-  if (kinetic_ratio > 0.0 && smoothing > 0.0)
+  if (kinetic_ratio > 0.0 && smoothing > 0.0) {
     utils::logmesg(lmp,
                    "Fix sph/shrink {}: the rate follows the law's share over {:.6g} time units\n",
                    id, smoothing);
+    if (!(check_every * update->dt < smoothing))
+      error->warning(FLERR,
+                     "Fix sph/shrink: control smooth {} is no longer than the {} steps "
+                     "between checks: the rate follows the law at once",
+                     smoothing, check_every);
+  }
   if (steady_memory > 0.0) {
     utils::logmesg(lmp,
                    "Fix sph/shrink {}: kinetic energy of the departure from each atom's "

@@ -61,9 +61,9 @@ namespace SPHSoil {
   // loads with the ratio's mean instead.
   inline double lagged_share(double previous, double target, double interval, double smoothing)
   {
-    // exactly the target where the lag is no longer than a check's interval
-    if (!(interval < smoothing)) return target;
-    return previous + (interval / smoothing) * (target - previous);
+    // exactly the target where the lag is no longer than a check's interval (weight 1)
+    const double weight = running_mean_weight(interval, smoothing);
+    return weight < 1.0 ? previous + weight * (target - previous) : target;
   }
 
 }    // namespace SPHSoil
