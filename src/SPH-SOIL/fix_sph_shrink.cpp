@@ -13,8 +13,10 @@
 // (law hold), or slows to R over the ratio of its rate (law scale, sph_control.h).  With
 // 'steady M' the kinetic energy counted is that of the motion departing from each atom's
 // running mean velocity over M: a layer that slips on its base at the rate its shrinkage
-// drives is in equilibrium, though it moves.  With 'smooth S' the rate follows the law's
-// share over S, so that the rate does not beat with the ringing it measures.
+// drives is in equilibrium, though it moves.  With 'smooth S' the rate recovers along a lag
+// over S (it falls at once), so that the rate does not beat with the ringing it measures.
+// With 'taper T' the rate falls to zero over the ramp's last T, so that the layer is not left
+// moving at the rate the shrinkage drove when it stops (sph_ramp.h).
 
 #include "fix_sph_shrink.h"
 
@@ -26,6 +28,7 @@
 #include "memory.h"
 #include "modify.h"
 #include "pair_sph_solid.h"
+#include "sph_ramp.h"
 #include "update.h"
 
 #include <cmath>
@@ -48,12 +51,13 @@ constexpr double NO_HOLD = -std::numeric_limits<double>::max();
 
 /* ----------------------------------------------------------------------
    fix ID group sph/shrink ramp steps N | ramp time T [strain eps] [rule paper|eigenstrain]
+       [taper T]
        [control kinetic R [every N] [hold T] [law hold|scale] [steady M] [smooth S]]
 ------------------------------------------------------------------------- */
 
 FixSPHShrink::FixSPHShrink(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), target_strain(DEFAULT_TARGET_STRAIN), ramp_by_time(0), ramp_length(0.0),
-    rule(ShrinkageRule::PAPER), started(0), ramp_start(0.0), applied_strain(0.0),
+    taper(0.0), rule(ShrinkageRule::PAPER), started(0), ramp_start(0.0), applied_strain(0.0),
     kinetic_ratio(0.0), check_every(DEFAULT_CHECK_EVERY), max_hold(-1.0), law(ControlLaw::HOLD),
     withheld(0.0), hold_start(NO_HOLD), last_ratio(0.0), steps_held(0.0), steps_loaded(0.0),
     forced_resumes(0.0), steady_memory(0.0), smoothing(0.0), mean_velocity(nullptr),
@@ -80,6 +84,12 @@ FixSPHShrink::FixSPHShrink(LAMMPS *lmp, int narg, char **arg) :
       target_strain = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(target_strain > 0.0 && target_strain < 1.0))
         error->all(FLERR, "Fix sph/shrink: strain {} must lie in (0, 1)", arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "taper") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/shrink taper", error);
+      taper = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(taper >= 0.0) || !std::isfinite(taper))
+        error->all(FLERR, "Fix sph/shrink: taper {} must be >= 0 (0: none)", arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "rule") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/shrink rule", error);
@@ -141,6 +151,10 @@ FixSPHShrink::FixSPHShrink(LAMMPS *lmp, int narg, char **arg) :
   }
   if (ramp_length == 0.0)
     error->all(FLERR, "Fix sph/shrink: the ramp is required ('ramp steps N' or 'ramp time T')");
+  // the rate falls from the ramp's: a taper longer than the ramp would start before it
+  if (taper > ramp_length)
+    error->all(FLERR, "Fix sph/shrink: taper {} must be no longer than the ramp ({} {})", taper,
+               ramp_length, ramp_by_time ? "time units" : "steps");
 
   restart_global = 1;
   scalar_flag = 1;
@@ -215,6 +229,13 @@ void FixSPHShrink::init()
                    id, shrinkage_rule_name(rule), target_strain, t, free, 100.0 * free,
                    rule == ShrinkageRule::PAPER ? " = (1 - 2 nu) eps_s" : "");
   }
+  if (taper > 0.0)
+    utils::logmesg(lmp,
+                   "Fix sph/shrink {}: the rate falls to zero over the ramp's last {:.6g} {}, "
+                   "which reaches its target {:.6g} {} later than the untapered ramp (without "
+                   "control)\n",
+                   id, taper, ramp_by_time ? "time units" : "steps", 0.5 * taper,
+                   ramp_by_time ? "time units" : "steps");
   if (kinetic_ratio > 0.0)
     utils::logmesg(lmp,
                    "Fix sph/shrink {}: control kinetic {} every {} steps, law {}, holds of "
@@ -222,7 +243,8 @@ void FixSPHShrink::init()
                    id, kinetic_ratio, check_every, control_law_name(law), max_hold);
   if (kinetic_ratio > 0.0 && smoothing > 0.0) {
     utils::logmesg(lmp,
-                   "Fix sph/shrink {}: the rate follows the law's share over {:.6g} time units\n",
+                   "Fix sph/shrink {}: the rate falls with the law at once and recovers along "
+                   "a lag over {:.6g} time units\n",
                    id, smoothing);
     if (!(check_every * update->dt < smoothing))
       error->warning(FLERR,
@@ -283,14 +305,14 @@ double FixSPHShrink::increment()
   if (kinetic_ratio > 0.0) {
     const double rate = target_strain / ramp_length;    // per step or per time unit
     const double step = ramp_by_time ? rate * update->dt : rate;
-    target = MIN(target_strain, applied_strain + (1.0 - withheld) * step);
+    const double tapered = taper_share(target_strain - applied_strain, rate, taper);
+    target = MIN(target_strain, applied_strain + (1.0 - withheld) * tapered * step);
     if (applied_strain < target_strain) {
       steps_held += withheld;
       steps_loaded += 1.0 - withheld;
     }
   } else {
-    const double progress = MIN(1.0, MAX(0.0, elapsed() / ramp_length));
-    target = target_strain * progress;
+    target = tapered_ramp_strain(elapsed(), ramp_length, target_strain, taper);
   }
   step_increment = target - applied_strain;
   applied_strain = target;
@@ -352,10 +374,8 @@ void FixSPHShrink::end_of_step()
     hold_start = NO_HOLD;
     forced_resumes += 1.0;
   }
-  // the running crack's hold is at once; the lag is for what the kinetic measure asks
-  withheld = running && share > 0.0
-      ? share
-      : lagged_share(withheld, share, check_every * update->dt, smoothing);
+  // a rise of the share (a running crack's hold among them) is at once; its fall is lagged
+  withheld = lagged_share(withheld, share, check_every * update->dt, smoothing);
 }
 
 /* ---------------------------------------------------------------------- */

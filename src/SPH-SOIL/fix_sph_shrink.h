@@ -54,6 +54,7 @@ class FixSPHShrink : public Fix {
   double target_strain;
   int ramp_by_time;      // 1: ramp over simulated time, 0: over steps
   double ramp_length;    // steps or time units
+  double taper;          // the rate falls linearly to zero over the ramp's last taper (0: at once)
   SPHSoil::ShrinkageRule rule;
   int started;
   double ramp_start;        // step or time at which the ramp began
@@ -74,7 +75,8 @@ class FixSPHShrink : public Fix {
   // 'steady M': the kinetic energy is that of each atom's departure from its running mean
   // velocity over M time units, sampled at the checks (0: of the whole velocity)
   double steady_memory;
-  // 'smooth S': the withheld share moves to the law's over S time units (0: at once)
+  // 'smooth S': the withheld share rises to the law's at once and falls to it over S time
+  // units (0: at once)
   double smoothing;
   double **mean_velocity;
   bigint increment_step;    // step whose increment was last handed out

@@ -53,14 +53,18 @@ namespace SPHSoil {
     return interval < memory ? interval / memory : 1.0;
   }
 
-  // the share withheld after a check whose law asks for 'target', with the share moving
-  // to it over 'smoothing' time units (a first-order lag sampled every 'interval'; 0: at
-  // once).  The check samples a ratio that swings twice per period of the layer's slowest
-  // ringing; a rate that follows each sample drives that ringing at its own frequency, and a
-  // step of the rate is itself a shock to the layer.  A lag longer than the ringing's period
-  // loads with the ratio's mean instead.
+  // the share withheld after a check whose law asks for 'target': at once where the law asks
+  // for more than 'previous', along a first-order lag over 'smoothing' time units sampled
+  // every 'interval' where it asks for less (0: at once both ways).  The check samples a
+  // ratio that swings twice per period of the layer's slowest ringing; a rate that follows
+  // each sample drives that ringing at its own frequency, and a step of the rate is itself a
+  // shock to the layer.  A rate that recovers over longer than the ringing's period loads
+  // with the ratio's envelope instead.  A rate that also fell along the lag would load a
+  // crack that starts to run for about 'smoothing' more: long enough for a second crack to
+  // start beside it before the first has relieved the soil around it.
   inline double lagged_share(double previous, double target, double interval, double smoothing)
   {
+    if (!(target < previous)) return target;
     // exactly the target where the lag is no longer than a check's interval (weight 1)
     const double weight = running_mean_weight(interval, smoothing);
     return weight < 1.0 ? previous + weight * (target - previous) : target;

@@ -116,6 +116,12 @@ CASES = {
     "shrink control smooth not a number": (dict(extra="fix dry all sph/shrink ramp steps 10 "
                                                       "control kinetic 0.01 smooth nan"),
                                            r"Expected floating point parameter instead of 'nan'"),
+    "shrink taper negative": (dict(extra="fix dry all sph/shrink ramp steps 10 taper -2"),
+                              r"Fix sph/shrink: taper -2 must be >= 0"),
+    "shrink taper longer than the ramp": (dict(extra="fix dry all sph/shrink ramp steps 10 "
+                                                     "taper 12"),
+                                          r"Fix sph/shrink: taper 12 must be no longer than the "
+                                          r"ramp \(10 steps\)"),
     "shrink without fix sph/solid": (dict(fix_style="nve", extra="fix dry all sph/shrink ramp steps 10"),
                                      r"(requires fix sph/solid|a run needs fix sph/solid)"),
     # fix sph/damage

@@ -82,10 +82,11 @@ def test_each_law_withholds_what_it_says(lmp_run, law):
 
 
 @pytest.mark.parametrize("law", ["hold", "scale"])
-def test_smoothed_rate_follows_the_law_as_a_first_order_lag(lmp_run, law):
-    """Under 'smooth S' the share withheld moves to the law's share by EVERY dt / S of the
-    way at each check (here S = 40 dt, an eighth of the way), so the rate no longer jumps
-    with each check's ratio; the ratios the run reports give the shrinkage it must apply."""
+def test_smoothed_rate_falls_at_once_and_recovers_along_a_lag(lmp_run, law):
+    """Under 'smooth S' the share withheld rises to the law's share at once and falls to it
+    by EVERY dt / S of the way at each check (here S = 40 dt, an eighth of the way), so the
+    rate no longer jumps up with each check's ratio; the ratios the run reports give the
+    shrinkage it must apply."""
     text = STRIP.replace("law @LAW@", f"law {law} smooth $(36*f_integrate)")
     lmp_run.script(text, name=f"in.smooth_{law}", log=f"log.smooth_{law}")
     thermo = thermo_runs(lmp_run.workdir / f"log.smooth_{law}")[0]
@@ -98,16 +99,21 @@ def test_smoothed_rate_follows_the_law_as_a_first_order_lag(lmp_run, law):
     weight = EVERY / 40.0    # N dt / S with S = 40 dt (0.9 f_integrate is the step)
     withheld, left = 0.0, [1.0]
     for share in asked:
-        withheld += weight * (share - withheld)
+        withheld = share if share >= withheld else withheld + weight * (share - withheld)
         left.append(1.0 - withheld)
     expected = EVERY * RAMP_STEP * np.array(left)
     unsmoothed = EVERY * RAMP_STEP * np.concatenate(([1.0], 1.0 - asked))
     grown = np.diff(applied)
+    full = EVERY * RAMP_STEP
     print(f"law {law} smoothed: ratio from {ratio.min():.2e} to {ratio.max():.2e}, largest "
-          f"step of the rate {np.abs(np.diff(grown)).max() / (EVERY * RAMP_STEP):.3f} of the "
-          f"ramp's, unsmoothed {np.abs(np.diff(unsmoothed)).max() / (EVERY * RAMP_STEP):.3f}")
+          f"rise of the rate {np.diff(grown).max() / full:.3f} of the ramp's, largest fall "
+          f"{-np.diff(grown).min() / full:.3f}; unsmoothed rise "
+          f"{np.diff(unsmoothed).max() / full:.3f}")
     assert np.any(checked > RATIO) and np.any(checked < RATIO)
     np.testing.assert_allclose(grown, expected, rtol=1e-9, atol=1e-20)
+    # the rate rises by at most an eighth of the ramp's a check, and falls by more at once
+    assert np.diff(grown).max() <= weight * full * (1.0 + 1e-9)
+    assert -np.diff(grown).min() > 2.0 * weight * full
     # the lag matters here: the law's own shares would have loaded otherwise
     assert np.abs(grown - unsmoothed).max() > 0.2 * EVERY * RAMP_STEP
 
@@ -153,6 +159,65 @@ def test_control_holds_while_a_crack_runs_at_a_bounded_speed(lmp_run, law, smoot
         np.testing.assert_allclose(grown[2:][resumed], weight * EVERY * ramp_rate, rtol=1e-9)
     else:
         np.testing.assert_allclose(grown[1:][at_rest], EVERY * ramp_rate, rtol=1e-9)
+
+
+def tapered_ramp(steps, length, taper):
+    """The strain of the tapered ramp, by its definition: the rate 1 / length until the rate
+    starts to fall, taper / 2 before the end of the untapered ramp, then falling linearly to
+    zero over taper steps; the strain is that rate's integral."""
+    knee = length - taper / 2.0
+    before = np.minimum(steps, knee) / length
+    into = np.clip(steps - knee, 0.0, taper)
+    return STRAIN * (before + (into - into**2 / (2.0 * taper)) / length)
+
+
+@pytest.mark.parametrize("control", [False, True])
+def test_taper_brings_the_rate_to_zero_at_the_ramps_end(lmp_run, control):
+    """'taper T' (here 200 steps of a 300-step ramp): the plain ramp follows the tapered
+    ramp's definition step for step and reaches its target 100 steps late; under the control
+    (law scale) each step's increment is its share of the ramp's rate times the square root
+    of the strain left over the taper's reach, rate T / 2, so the rate falls to zero at the
+    target there too."""
+    length, taper = 300, 200
+    ramp = f"ramp steps {length} strain {STRAIN} taper {taper}"
+    text = STRIP.replace(f"ramp steps {RAMP_STEPS} strain {STRAIN}", ramp)
+    if control:
+        text = text.replace("law @LAW@", "law scale")
+    else:
+        text = text.replace(" &\n                control kinetic {RATIO} every {EVERY} law @LAW@"
+                            .format(RATIO=RATIO, EVERY=EVERY), "")
+    assert ramp in text and "@LAW@" not in text
+    name = "taper_control" if control else "taper"
+    lmp_run.script(text, name=f"in.{name}", log=f"log.{name}")
+    thermo = thermo_runs(lmp_run.workdir / f"log.{name}")[0]
+    steps, applied = thermo["Step"], thermo["f_dry"]
+    rate_step = STRAIN / length
+    if not control:
+        expected = tapered_ramp(steps, length, taper)
+        np.testing.assert_allclose(applied, expected, rtol=1e-12, atol=1e-20)
+        assert applied[steps == length + taper // 2][0] == STRAIN
+        assert applied[steps == length + taper // 2 - EVERY][0] < STRAIN
+        return
+    ratio = thermo["f_dry[2]"]
+    reach = 0.5 * rate_step * taper
+    strain, expected, left = 0.0, [0.0], 1.0
+    for step in range(1, int(steps[-1]) + 1):
+        remaining = STRAIN - strain
+        share = np.sqrt(remaining / reach) if remaining < reach else 1.0
+        strain = min(STRAIN, strain + left * share * rate_step)
+        if step % EVERY == 0:
+            expected.append(strain)
+            left = min(1.0, RATIO / ratio[step // EVERY])
+    expected = np.array(expected)
+    print(f"control: reaches its target at step {steps[np.argmax(applied >= STRAIN)]:.0f}; "
+          f"{np.sum(ratio[1:-1] > RATIO)} of {ratio.size - 2} checks slowed the rate")
+    assert np.any(ratio[1:-1] > RATIO)
+    np.testing.assert_allclose(applied, expected, rtol=1e-9, atol=1e-20)
+    assert applied[-1] == STRAIN
+    # the last interval's growth before the target is a small share of the ramp's rate
+    grown = np.diff(applied)
+    last = np.flatnonzero(grown > 0)[-1]
+    assert grown[last] < 0.2 * EVERY * rate_step
 
 
 def mould(lmp_run, law, name=None, **settings):

@@ -205,7 +205,9 @@ STYLES = {
                 ("steps", Word("ramp", "steps", "time")),
                 ("10", Integer("ramp length", lo=0.0)),
                 ("strain", Keyword("strain")), ("0.05", Real("strain", 0.0, 1.0)),
-                ("rule", Keyword("rule")), ("eigenstrain", Word("rule", "paper", "eigenstrain"))]),
+                ("rule", Keyword("rule")), ("eigenstrain", Word("rule", "paper", "eigenstrain")),
+                ("taper", Keyword("taper")),
+                ("4", Real("taper", 0.0, 10.0, lo_open=False, hi_open=False))]),
     "fix sph/shrink control": dict(
         style="sph/shrink", before=PAIR + INTEGRATE, after=RUN,
         tokens=[("fix", Fixed("command")), ("dry", Fixed("ID")), ("all", Fixed("group")),

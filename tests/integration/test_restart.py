@@ -23,21 +23,24 @@ STATE = ("dump final soil custom 1 final.dump id x y vx vy c_props[*] c_more[*]\
 MORE = "compute more soil property/atom rho sxy syz sxz\n"
 
 
-def continued_in_one_process(lmp_run, tau, law, ratio, steady, smooth, hourglass, nprocs, split):
+def continued_in_one_process(lmp_run, tau, law, ratio, steady, smooth, taper, hourglass, nprocs,
+                             split):
     """The reference: two run commands in one process (on nprocs ranks), the second with the
     same setup a restart gets (re-neighbouring, re-sorting, forces recomputed)."""
     text = MOULD_2D + f"run             {HALF}\n" + MORE + STATE + f"run             {HALF}\n"
     settings = {**SETTINGS, "tau": tau, "law": law, "control": ratio, "steady": steady,
-                "smooth": smooth, "hourglass": hourglass, "split": split, "retention": 0}
+                "smooth": smooth, "taper": taper, "hourglass": hourglass, "split": split,
+                "retention": 0}
     lmp_run.script(text, name="in.reference", variables=settings, log="log.reference",
                    nprocs=nprocs)
     return last_state(lmp_run.workdir / "final.dump"), shrinkage(lmp_run.workdir / "log.reference")
 
 
-def restarted(lmp_run, tau, law, ratio, steady, smooth, hourglass, nprocs, split):
+def restarted(lmp_run, tau, law, ratio, steady, smooth, taper, hourglass, nprocs, split):
     first = MOULD_2D + f"run             {HALF}\nwrite_restart   half.restart\n"
     settings = {**SETTINGS, "tau": tau, "law": law, "control": ratio, "steady": steady,
-                "smooth": smooth, "hourglass": hourglass, "split": split, "retention": 0}
+                "smooth": smooth, "taper": taper, "hourglass": hourglass, "split": split,
+                "retention": 0}
     lmp_run.script(first, name="in.first", variables=settings, log="log.first", nprocs=nprocs)
     # the second half: geometry, atoms, pair style and the fixes' state come from the file;
     # the fixes are given again under their IDs, which hands them their saved state
@@ -50,7 +53,8 @@ def restarted(lmp_run, tau, law, ratio, steady, smooth, hourglass, nprocs, split
              "fix integrate soil sph/solid",
              "fix base base sph/wall ylo 0.0" + (f" shear_strength {tau}" if tau else ""),
              "fix dry soil sph/shrink ramp time ${ramp} strain ${strain} rule ${rule} "
-             f"control kinetic {ratio} law {law}" + (f" steady {steady}" if steady else "")
+             f"taper {taper} control kinetic {ratio} law {law}"
+             + (f" steady {steady}" if steady else "")
              + f" smooth {smooth}",
              "fix damage soil sph/damage energy * 0.02"
              + (" split fixed 0" if split == "fixed" else ""),
@@ -74,26 +78,30 @@ def shrinkage(log):
     return thermo_runs(log)[-1]["f_dry"][-1]
 
 
-# tau: the base bonded, or an interface that slips, whose anchors the restart file holds;
-# law and ratio: the control's; under scale at 0.001 the half-way check withholds 0.6 of the
-# rate, a share the file holds; steady: the memory of the mean velocities the control's
-# measure subtracts, per-atom state the file holds (0: none); smooth: the lag of the rate,
-# whose withheld share and running hold the file holds; hourglass: the pair's control,
-# whose stiffness the file holds (the last cases have every piece of the 3D example's
-# drying); nprocs: on 2 ranks each rank but the first takes the pair's, the wall's and the
-# fixes' global state from rank 0's broadcasts, which one rank never exercises; split: under
+# tau: the base bonded, or an interface that slips, whose anchors the restart file holds; law
+# and ratio: the control's; under scale at 0.001 the half-way check withholds 0.6 of the rate, a
+# share the file holds (under hold smoothed the ratio is 0.05: at 0.001 a rate that rises at
+# once holds the ringing strip all run, and nothing cracks); steady: the memory of the mean
+# velocities the control's measure subtracts, per-atom state the file holds (0: none); smooth:
+# the lag of the rate, whose withheld share and running hold the file holds; taper: the ramp's
+# end, which follows from the shrinkage the file holds (in its case the rate is tapered from
+# about step 1,100 on, across the restart, and withheld by the control too); hourglass: the
+# pair's control, whose stiffness the file holds (the last cases have every piece of the 3D
+# example's drying); nprocs: on 2 ranks each rank but the first takes the pair's, the wall's and
+# the fixes' global state from rank 0's broadcasts, which one rank never exercises; split: under
 # fixed, fix sph/damage's per-atom crack frames, which the restart file holds and the atoms
 # carry from rank to rank
-@pytest.mark.parametrize("tau, law, ratio, steady, smooth, hourglass, nprocs, split",
-                         [(0, "hold", 0.01, 0, 0, 0, 1, "rotating"),
-                          (500, "scale", 0.001, 0, 0, 0, 1, "rotating"),
-                          (500, "scale", 0.001, 0.001, 0, 0.3, 1, "rotating"),
-                          (500, "hold", 0.001, 0.001, 5e-4, 0.3, 1, "rotating"),
-                          (500, "scale", 0.001, 0.001, 0, 0.3, 2, "rotating"),
-                          (500, "scale", 0.001, 0.001, 5e-4, 0.3, 2, "fixed")])
-def test_restart_continues_bitwise(lmp_run, tau, law, ratio, steady, smooth, hourglass, nprocs,
-                                   split):
-    settings = (tau, law, ratio, steady, smooth, hourglass, nprocs, split)
+@pytest.mark.parametrize("tau, law, ratio, steady, smooth, taper, hourglass, nprocs, split",
+                         [(0, "hold", 0.01, 0, 0, 0, 0, 1, "rotating"),
+                          (500, "scale", 0.001, 0, 0, 0, 0, 1, "rotating"),
+                          (500, "scale", 0.001, 0.001, 0, 0, 0.3, 1, "rotating"),
+                          (500, "hold", 0.05, 0.001, 5e-4, 0, 0.3, 1, "rotating"),
+                          (500, "scale", 0.01, 0, 0, 0.004, 0, 1, "rotating"),
+                          (500, "scale", 0.001, 0.001, 0, 0, 0.3, 2, "rotating"),
+                          (500, "scale", 0.001, 0.001, 5e-4, 0, 0.3, 2, "fixed")])
+def test_restart_continues_bitwise(lmp_run, tau, law, ratio, steady, smooth, taper, hourglass,
+                                   nprocs, split):
+    settings = (tau, law, ratio, steady, smooth, taper, hourglass, nprocs, split)
     reference, reference_shrinkage = continued_in_one_process(lmp_run, *settings)
     continued, continued_shrinkage = restarted(lmp_run, *settings)
     assert reference["c_props[1]"].sum() > 0, "the run should have damaged particles"

@@ -1,6 +1,8 @@
-// Unit tests of the quasi-static control's law (sph_control.h).
+// Unit tests of the quasi-static control's law (sph_control.h) and of the ramp's taper
+// (sph_ramp.h).
 
 #include "sph_control.h"
+#include "sph_ramp.h"
 
 #include <gtest/gtest.h>
 
@@ -110,32 +112,93 @@ TEST(LaggedShare, NoSmoothingTakesTheLawsShareAtOnce)
   EXPECT_EQ(lagged_share(0.75, 0.0, 1e-4, 0.0), 0.0);
 }
 
-TEST(LaggedShare, StepOfTheLawIsFollowedAsAFirstOrderLag)
+TEST(LaggedShare, RiseOfTheLawsShareIsTakenAtOnce)
 {
-  // after a step of the law's share from 0 to 1 the share withheld at t is 1 - (1 - w)^(t/dt),
-  // which tends to 1 - exp(-t / S) for small w = dt / S: 63 % after S, 95 % after 3 S
-  const double interval = 1e-5, smoothing = 2e-3;
-  double share = 0.0;
-  const int per_time = static_cast<int>(std::lround(smoothing / interval));
-  for (int k = 0; k < per_time; k++) share = lagged_share(share, 1.0, interval, smoothing);
-  EXPECT_NEAR(share, 1.0 - std::exp(-1.0), 2e-3);
-  for (int k = 0; k < 2 * per_time; k++) share = lagged_share(share, 1.0, interval, smoothing);
-  EXPECT_NEAR(share, 1.0 - std::exp(-3.0), 2e-3);
-  // and it stays within the law's range
-  EXPECT_LT(share, 1.0);
-  EXPECT_GT(lagged_share(0.2, 0.0, interval, smoothing), 0.0);
+  // a crack that starts to run (the ratio jumps) cuts the rate at the same check
+  EXPECT_EQ(lagged_share(0.0, 1.0, 1e-5, 2e-3), 1.0);
+  EXPECT_EQ(lagged_share(0.2, 0.7, 1e-5, 2e-3), 0.7);
+  EXPECT_EQ(lagged_share(0.7, 0.7, 1e-5, 2e-3), 0.7);
 }
 
-TEST(LaggedShare, ShareThatBeatsWithARingingIsLoadedWithItsMean)
+TEST(LaggedShare, FallOfTheLawsShareIsFollowedAsAFirstOrderLag)
+{
+  // after the law's share falls from 1 to 0 the share withheld at t is (1 - w)^(t/dt), which
+  // tends to exp(-t / S) for small w = dt / S: 37 % after S, 5 % after 3 S
+  const double interval = 1e-5, smoothing = 2e-3;
+  double share = 1.0;
+  const int per_time = static_cast<int>(std::lround(smoothing / interval));
+  for (int k = 0; k < per_time; k++) share = lagged_share(share, 0.0, interval, smoothing);
+  EXPECT_NEAR(share, std::exp(-1.0), 2e-3);
+  for (int k = 0; k < 2 * per_time; k++) share = lagged_share(share, 0.0, interval, smoothing);
+  EXPECT_NEAR(share, std::exp(-3.0), 2e-3);
+  // and it stays within the law's range
+  EXPECT_GT(share, 0.0);
+  EXPECT_LT(lagged_share(0.2, 0.0, interval, smoothing), 0.2);
+}
+
+TEST(LaggedShare, ShareThatBeatsWithARingingIsLoadedWithItsEnvelope)
 {
   // the law's share swinging between 0 and 1 every other check (a ratio that crosses the limit
-  // twice per period of a fast ringing): the lagged share settles at its mean, 1/2, within
-  // w / 2 (the swing of a first-order lag fed a square wave of two samples)
+  // twice per period of a fast ringing): the share withheld rises to 1 at each peak and falls
+  // by w between them, so the rate moves by w a check, not by the whole swing
   const double interval = 1e-5, smoothing = 2e-3, weight = interval / smoothing;
-  double share = 0.0;
-  for (int k = 0; k < 4000; k++)
-    share = lagged_share(share, k % 2 ? 1.0 : 0.0, interval, smoothing);
-  EXPECT_NEAR(share, 0.5, 0.5 * weight + 1e-9);
+  double share = 0.0, largest_step = 0.0;
+  for (int k = 0; k < 4000; k++) {
+    const double next = lagged_share(share, k % 2 ? 1.0 : 0.0, interval, smoothing);
+    // after the first peak
+    if (k > 1) largest_step = std::max(largest_step, std::fabs(next - share));
+    share = next;
+  }
+  EXPECT_GE(share, 1.0 - weight - 1e-12);
+  EXPECT_NEAR(largest_step, weight, 1e-12);
   // a smoothing shorter than the interval between checks is no smoothing
-  EXPECT_EQ(lagged_share(0.3, 1.0, 1e-3, 1e-4), 1.0);
+  EXPECT_EQ(lagged_share(1.0, 0.3, 1e-3, 1e-4), 0.3);
+}
+
+TEST(RampTaper, NoTaperIsTheLinearRamp)
+{
+  for (double t : {-1.0, 0.0, 0.013, 0.05, 0.07})
+    EXPECT_EQ(tapered_ramp_strain(t, 0.05, 0.05, 0.0),
+              0.05 * std::min(1.0, std::max(0.0, t / 0.05)));
+}
+
+TEST(RampTaper, RateFallsLinearlyToZeroAndTheTargetComesHalfATaperLater)
+{
+  const double length = 0.05, target = 0.05, taper = 0.01, rate = target / length;
+  const double knee = length - 0.5 * taper, end = length + 0.5 * taper;
+  // the ramp's own strain and rate up to the knee, then a rate r (1 - s / T)
+  EXPECT_DOUBLE_EQ(tapered_ramp_strain(knee, length, target, taper), rate * knee);
+  const double h = 1e-7;    // at the knee the difference straddles it: off by r h / 4T
+  for (double s : {0.0, 0.25 * taper, 0.5 * taper, 0.9 * taper}) {
+    const double t = knee + s;
+    const double slope = (tapered_ramp_strain(t + h, length, target, taper) -
+                          tapered_ramp_strain(t - h, length, target, taper)) /
+        (2.0 * h);
+    EXPECT_NEAR(slope, rate * (1.0 - s / taper), 1e-5 * rate);
+  }
+  EXPECT_DOUBLE_EQ(tapered_ramp_strain(end, length, target, taper), target);
+  EXPECT_EQ(tapered_ramp_strain(end + 1e-3, length, target, taper), target);
+  EXPECT_LT(tapered_ramp_strain(end - 1e-4, length, target, taper), target);
+}
+
+TEST(RampTaper, ShareOfTheStrainLeftGivesTheTaperedRampInTime)
+{
+  // a rate r taper_share(remaining) integrated in small steps retraces the tapered ramp in
+  // time and reaches its target in finite time, half a taper after the untapered ramp would
+  const double length = 0.05, target = 0.05, taper = 0.01, rate = target / length, dt = 1e-6;
+  double strain = 0.0, t = 0.0, largest_gap = 0.0;
+  while (strain < target && t < 2.0 * length) {
+    strain = std::min(target, strain + rate * taper_share(target - strain, rate, taper) * dt);
+    t += dt;
+    largest_gap =
+        std::max(largest_gap, std::fabs(strain - tapered_ramp_strain(t, length, target, taper)));
+  }
+  EXPECT_EQ(strain, target);
+  EXPECT_NEAR(t, length + 0.5 * taper, 2e-3 * taper);
+  EXPECT_LT(largest_gap, 1e-3 * target);
+  // the whole rate away from the end, none at it, none without a taper
+  EXPECT_EQ(taper_share(0.5 * rate * taper, rate, taper), 1.0);
+  EXPECT_DOUBLE_EQ(taper_share(0.125 * rate * taper, rate, taper), 0.5);
+  EXPECT_EQ(taper_share(0.0, rate, taper), 0.0);
+  EXPECT_EQ(taper_share(1e-12, rate, 0.0), 1.0);
 }
