@@ -61,7 +61,8 @@ def run_case(lmp, args, h, dx, ramp, folder):
             "uplift": last[5], "through": int(last[6]), "mean_gap": last[7], "spread": last[8],
             "debonded": last[9], "base_cracked": last[11], "lifted": last[12],
             "lane_cracks": last[13], "lane_spacing": last[14], "lane_through": last[15],
-            "lane_mean_gap": last[16], "lane_spread": last[17], "wall": wall,
+            "lane_mean_gap": last[16], "lane_spread": last[17], "pieces": int(last[18]),
+            "shortest_piece": last[19], "wall": wall,
             "loop": sum(loop_times(folder / "log.lammps")),
             "soil_particles": natoms}
 
@@ -149,14 +150,16 @@ def write_thickness_table(args, dx, ramp, tag, rows, doc):
                 "Measures of `compute sph/cracks` (see doc/compute_sph_cracks.rst) at the end of "
                 "the run, 5 % shrinkage.\n\n")
         f.write("| h (mm) | particles | cracks | through | mean gap (mm) | gap spread (mm) | "
-                "spacing (mm) | spacing / h | cracks per lane | mean gap along lanes (mm) | "
-                "cracked fraction | tip uplift (mm) | debonded (mm) | wall time (s) |\n"
-                "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
+                "spacing (mm) | spacing / h | cracks per lane | mean gap along lanes (mm) | pieces | "
+                "shortest piece (mm) | cracked fraction | tip uplift (mm) | debonded (mm) | "
+                "wall time (s) |\n"
+                "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
         for r in rows:
             f.write(f"| {r['h'] * 1e3:g} | {r['soil_particles']} | {r['cracks']} | "
                     f"{r['through']} | {r['mean_gap'] * 1e3:.2f} | {r['spread'] * 1e3:.2f} | "
                     f"{r['spacing'] * 1e3:.2f} | {r['spacing'] / r['h']:.2f} | "
-                    f"{r['lane_cracks']:.2f} | {r['lane_mean_gap'] * 1e3:.2f} | "
+                    f"{r['lane_cracks']:.2f} | {r['lane_mean_gap'] * 1e3:.2f} | {r['pieces']} | "
+                    f"{r['shortest_piece'] * 1e3:.1f} | "
                     f"{r['damaged']:.3f} | {r['uplift'] * 1e3:.3f} | {r['debonded'] * 1e3:.1f} | "
                     f"{r['wall']:.0f} |\n")
         f.write(f"\n![trend](images/{plot.name})\n\n")
@@ -184,8 +187,8 @@ def write_convergence_table(args, sets, results, doc):
                 "Measures of `compute sph/cracks` at the end of the run, 5 % shrinkage.\n\n")
         f.write("| h (mm) | dx (mm) | ramp (s) | particles | cracks | through | cracks at (mm) | "
                 "mean gap (mm) | gap spread (mm) | cracks per lane | mean gap along lanes (mm) | "
-                "debonded (mm) | cracked fraction | wall time (s) |\n"
-                "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
+                "pieces | debonded (mm) | cracked fraction | wall time (s) |\n"
+                "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
         for h in args.h:
             for dx in spacings:
                 for ramp in ramps:
@@ -195,7 +198,8 @@ def write_convergence_table(args, sets, results, doc):
                             f"{r['cracks']} | {r['through']} | {where} | "
                             f"{r['mean_gap'] * 1e3:.2f} | {r['spread'] * 1e3:.2f} | "
                             f"{r['lane_cracks']:.2f} | {r['lane_mean_gap'] * 1e3:.2f} | "
-                            f"{r['debonded'] * 1e3:.1f} | {r['damaged']:.3f} | {r['wall']:.0f} |\n")
+                            f"{r['pieces']} | {r['debonded'] * 1e3:.1f} | {r['damaged']:.3f} | "
+                            f"{r['wall']:.0f} |\n")
         pairs = []
         if len(spacings) > 1:
             pairs.append((f"The two finest spacings, dx {spacings[-2] * 1e3:g} and "
@@ -222,6 +226,7 @@ def write_convergence_table(args, sets, results, doc):
                     change = abs(a["lane_mean_gap"] - b["lane_mean_gap"]) / b["lane_mean_gap"]
                     line += (f", mean gap {a['lane_mean_gap'] * 1e3:.2f} and "
                              f"{b['lane_mean_gap'] * 1e3:.2f} mm ({100 * change:.0f} %)")
+                line += f"; {a['pieces']} and {b['pieces']} pieces"
                 f.write(line + "\n")
     print(f"wrote {table}")
 

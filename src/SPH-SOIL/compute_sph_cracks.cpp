@@ -18,7 +18,11 @@
 // In 3D the same count runs again along each lane, a bin wide, across the width, on cells
 // that touch across lanes too: a crack that wanders across the width, as in a mould wider
 // than the layer is thick, cracks few of each whole-width column's particles, but crosses
-// every lane, as it crosses an experimenter's scan line (the line-intercept count).
+// every lane, as it crosses an experimenter's scan line (the line-intercept count).  The
+// pieces are the layer's fragments: intact cells that touch by a face, so that a crack
+// separates them only where its cracked cells, touching by sides, edges or corners, cut the
+// section from face to face; a crack that stops short of a side face, or two that pass each
+// other unlinked, leave one piece.  Pieces smaller than a slice `piece` long are debris.
 // See doc/compute_sph_cracks.rst for the outputs.
 
 #include "compute_sph_cracks.h"
@@ -62,6 +66,8 @@ enum {
   LANE_THROUGH_CRACKS,
   LANE_MEAN_GAP,
   LANE_GAP_SPREAD,
+  PIECES,
+  SHORTEST_PIECE,
   NVALUES
 };
 // per cell: particles, cracked particles, summed vertical displacement
@@ -72,19 +78,30 @@ enum { POSITION = 0, DEPTH, THROUGH, PER_CRACK };
 
 /* ----------------------------------------------------------------------
    compute ID group sph/cracks [axis x|y] [bin width] [threshold f] [open s] [depth d]
+   [piece length]
 ------------------------------------------------------------------------- */
 
 ComputeSPHCracks::ComputeSPHCracks(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), along(0), up(2), across(-1), bin_width(0.0), threshold(0.5),
-    open_share(SPHSoil::CRACKED_SHARE), min_depth(0.0), lo(0.0), hi(0.0), bottom(0.0), top(0.0),
-    side(0.0), ncolumns(0), nrows(0), nlanes(1), max_cracks(0), nmax(0), strength_lost(nullptr),
-    counted_step(-1)
+    open_share(SPHSoil::CRACKED_SHARE), min_depth(0.0), min_piece(-1.0), lo(0.0), hi(0.0),
+    bottom(0.0), top(0.0), side(0.0), ncolumns(0), nrows(0), nlanes(1), max_cracks(0), nmax(0),
+    strength_lost(nullptr), counted_step(-1)
 {
   if (!atom->style_match("sph/solid"))
     error->all(FLERR, "Compute sph/cracks requires atom_style sph/solid");
   up = domain->dimension - 1;
 
   int iarg = 3;
+  // the value of a keyword that takes a length >= 0
+  auto length_value = [&](const char *keyword) {
+    if (iarg + 2 > narg)
+      utils::missing_cmd_args(FLERR, std::string("compute sph/cracks ") + keyword, error);
+    const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    if (!(value >= 0.0) || !std::isfinite(value))
+      error->all(FLERR, "Compute sph/cracks: {} {} must be a length >= 0", keyword, arg[iarg + 1]);
+    iarg += 2;
+    return value;
+  };
   while (iarg < narg) {
     if (strcmp(arg[iarg], "axis") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "compute sph/cracks axis", error);
@@ -115,11 +132,9 @@ ComputeSPHCracks::ComputeSPHCracks(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "Compute sph/cracks: open {} must lie in (0, 1]", arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "depth") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "compute sph/cracks depth", error);
-      min_depth = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!(min_depth >= 0.0) || !std::isfinite(min_depth))
-        error->all(FLERR, "Compute sph/cracks: depth {} must be >= 0", arg[iarg + 1]);
-      iarg += 2;
+      min_depth = length_value("depth");
+    } else if (strcmp(arg[iarg], "piece") == 0) {
+      min_piece = length_value("piece");
     } else {
       error->all(FLERR, "Compute sph/cracks: unknown keyword {}", arg[iarg]);
     }
@@ -380,6 +395,10 @@ void ComputeSPHCracks::count()
   gap_statistics(gaps, lane_mean_gap, lane_spread);
 
   const double length = ncolumns * bin_width;
+  // a piece counts from the particles of a slice min_piece long (default: one column's)
+  const double piece_length = min_piece >= 0.0 ? min_piece : bin_width;
+  int shortest_columns = 0;
+  const int pieces = count_pieces(all_cracked[0] * piece_length / length, shortest_columns);
   vector[CRACKS] = cracks;
   vector[SPACING] = length / (interior + 1);
   vector[CRACKED_FRACTION] = all_cracked[0] > 0.0 ? all_cracked[1] / all_cracked[0] : 0.0;
@@ -397,6 +416,8 @@ void ComputeSPHCracks::count()
   vector[LANE_THROUGH_CRACKS] = static_cast<double>(lane_through) / nlanes;
   vector[LANE_MEAN_GAP] = lane_mean_gap;
   vector[LANE_GAP_SPREAD] = lane_spread;
+  vector[PIECES] = pieces;
+  vector[SHORTEST_PIECE] = shortest_columns * bin_width;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -418,31 +439,88 @@ void ComputeSPHCracks::label_clusters(const std::vector<double> &grid, int lanes
   const int ncells = ncolumns * lanes * nrows;
   std::fill(cluster.begin(), cluster.begin() + ncells, -1);
   cluster_depth.clear();
+  auto member = [this, &grid](int cell) {
+    return cracked_cell(grid, cell);
+  };
   for (int seed = 0; seed < ncells; seed++) {
-    if (cluster[seed] >= 0 || !cracked_cell(grid, seed)) continue;
-    const int label = static_cast<int>(cluster_depth.size());
+    if (cluster[seed] >= 0 || !member(seed)) continue;
     int lowest = nrows - 1;
-    pending.clear();
-    pending.push_back(seed);
-    cluster[seed] = label;
-    while (!pending.empty()) {
-      const int here = pending.back();
-      pending.pop_back();
+    fill_cluster(seed, static_cast<int>(cluster_depth.size()), member, [&](int here, auto &reach) {
       const int r = here % nrows, l = (here / nrows) % lanes, c = here / (nrows * lanes);
       lowest = MIN(lowest, r);
       for (int dc = -1; dc <= 1; dc++)
         for (int dl = -1; dl <= 1; dl++)
           for (int dr = -1; dr <= 1; dr++) {
             const int nc = c + dc, nl = l + dl, nr = r + dr;
-            if (nc < 0 || nc >= ncolumns || nl < 0 || nl >= lanes || nr < 0 || nr >= nrows)
-              continue;
-            const int next = (nc * lanes + nl) * nrows + nr;
-            if (cluster[next] >= 0 || !cracked_cell(grid, next)) continue;
-            cluster[next] = label;
-            pending.push_back(next);
+            if (nc >= 0 && nc < ncolumns && nl >= 0 && nl < lanes && nr >= 0 && nr < nrows)
+              reach((nc * lanes + nl) * nrows + nr);
           }
-    }
+    });
     cluster_depth.push_back(nrows - lowest);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the pieces of the layer: clusters of occupied lane cells that are not
+   cracked and touch by a face, holding at least min_particles particles;
+   shortest_columns: the fewest columns one of them spans (0 for none)
+------------------------------------------------------------------------- */
+
+int ComputeSPHCracks::count_pieces(double min_particles, int &shortest_columns)
+{
+  const int ncells = ncolumns * nlanes * nrows;
+  auto member = [this](int cell) {
+    return lane_cells[PER_CELL * cell + PARTICLES] > 0.0 && !cracked_cell(lane_cells, cell);
+  };
+  // the face neighbours of a cell: one step along one of the grid's axes
+  const int steps[3] = {nlanes * nrows, nrows, 1}, extents[3] = {ncolumns, nlanes, nrows};
+  std::fill(cluster.begin(), cluster.begin() + ncells, -1);
+  int pieces = 0, label = 0;
+  shortest_columns = 0;
+  for (int seed = 0; seed < ncells; seed++) {
+    if (cluster[seed] >= 0 || !member(seed)) continue;
+    double particles = 0.0;
+    int first = ncolumns, last = -1;
+    fill_cluster(seed, label++, member, [&](int here, auto &reach) {
+      particles += lane_cells[PER_CELL * here + PARTICLES];
+      const int index[3] = {here / steps[0], (here / nrows) % nlanes, here % nrows};
+      first = MIN(first, index[0]);
+      last = MAX(last, index[0]);
+      for (int axis = 0; axis < 3; axis++)
+        for (int dir = -1; dir <= 1; dir += 2) {
+          const int moved = index[axis] + dir;
+          if (moved >= 0 && moved < extents[axis]) reach(here + dir * steps[axis]);
+        }
+    });
+    // half a particle of slack: the slice's share of the particles is rarely a whole number
+    if (particles < min_particles - 0.5) continue;
+    const int span = last - first + 1;
+    shortest_columns = pieces == 0 ? span : MIN(shortest_columns, span);
+    pieces++;
+  }
+  return pieces;
+}
+
+/* ----------------------------------------------------------------------
+   flood fill from cell seed: every cell that member() accepts and that
+   visit(cell, reach) reaches, directly or through others, takes label
+------------------------------------------------------------------------- */
+
+template <typename Member, typename Visit>
+void ComputeSPHCracks::fill_cluster(int seed, int label, Member member, Visit visit)
+{
+  auto reach = [&](int next) {
+    if (cluster[next] >= 0 || !member(next)) return;
+    cluster[next] = label;
+    pending.push_back(next);
+  };
+  pending.clear();
+  pending.push_back(seed);
+  cluster[seed] = label;
+  while (!pending.empty()) {
+    const int here = pending.back();
+    pending.pop_back();
+    visit(here, reach);
   }
 }
 

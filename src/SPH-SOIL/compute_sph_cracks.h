@@ -38,6 +38,7 @@ class ComputeSPHCracks : public Compute {
   double threshold;       // cracked share of a cell's particles that makes it cracked
   double open_share;      // share of its strength lost that makes a particle cracked
   double min_depth;       // a run of columns cracked at the top is a crack from this depth
+  double min_piece;       // a piece counts from a slice of the layer this long; < 0: a bin
   double lo, hi;          // reference extent of the group along the length
   double bottom, top;     // and in height
   double side;            // its lower reference extent across (3D)
@@ -69,6 +70,8 @@ class ComputeSPHCracks : public Compute {
   bool cracked_cell(const std::vector<double> &, int) const;
   void label_clusters(const std::vector<double> &, int);
   void find_cracks(int, int);
+  int count_pieces(double, int &);
+  template <typename Member, typename Visit> void fill_cluster(int, int, Member, Visit);
   void find_damage_fixes();
   int column_of(double) const;
   int row_of(double) const;

@@ -303,6 +303,8 @@ CASES = {
                          r"Compute sph/cracks: open 0 must lie in \(0, 1\]"),
     "cracks open above one": (dict(extra="compute c all sph/cracks open 1.5"),
                               r"Compute sph/cracks: open 1.5 must lie in \(0, 1\]"),
+    "cracks piece negative": (dict(extra="compute c all sph/cracks piece -1e-3"),
+                              r"Compute sph/cracks: piece -1e-3 must be a length >= 0"),
     "cracks axis z": (dict(extra="compute c all sph/cracks axis z"),
                       r"Compute sph/cracks: axis z must be x or y"),
     "cracks wrong atom style": (dict(atom_style="atomic", set_lines="mass 1 1e-6",

@@ -27,7 +27,7 @@ thermo_style custom step c_cracks[*]
 
 ROWS = 8    # particles through the thickness
 LANES = 5   # in 3D, particles across the width
-NVALUES = 16
+NVALUES = 18
 
 
 def measure(dim, columns_and_depths, debonded_columns=(), keywords="", cells=(), extra="",
@@ -110,6 +110,58 @@ def test_known_cracks_are_counted_exactly(dim):
     assert vector[12] == pytest.approx(0.040 / 4, rel=1e-12)
     assert vector[14] == pytest.approx(gaps.mean(), rel=1e-12)
     assert vector[15] == pytest.approx(gaps.std(), rel=1e-12)
+    # the through cracks cut the layer into columns 0-9, 11-31 and 34-39; the partial crack
+    # and the cracked base leave each piece whole
+    assert vector[16] == 3
+    assert vector[17] == pytest.approx(6e-3, rel=1e-12)
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_pieces_are_what_the_cracks_cut_off(dim):
+    """Through cracks at columns 10 and 13 cut a sliver of 2 columns between them: three
+    pieces, the shortest 2 mm long, or two from `piece 3e-3` (a sliver holding less than a
+    3 mm slice's particles is debris).  A cracked run along the base that meets a through
+    crack cuts nothing more: the soil above it still touches its piece by faces.  The whole
+    layer cracked is no piece at all."""
+    vector, _ = measure(dim, [(10, ROWS), (13, ROWS)])
+    assert vector[16] == 3
+    assert vector[17] == pytest.approx(2e-3, rel=1e-12)
+    vector, _ = measure(dim, [(10, ROWS), (13, ROWS)], keywords="piece 3e-3")
+    assert vector[16] == 2
+    assert vector[17] == pytest.approx(10e-3, rel=1e-12)    # columns 0-9
+    # the sliver holds exactly a 2 mm slice's particles, so it counts from piece 2e-3
+    vector, _ = measure(dim, [(10, ROWS), (13, ROWS)], keywords="piece 2e-3")
+    assert vector[16] == 3
+    vector, _ = measure(dim, [(20, ROWS)], debonded_columns=range(15, 26))
+    assert vector[16] == 2
+    vector, _ = measure(dim, [(c, ROWS) for c in range(40)])
+    assert vector[16] == 0 and vector[17] == 0.0
+
+
+def test_cracks_that_stop_short_of_a_side_or_pass_unlinked_leave_one_piece():
+    """3D, 5 lanes: a crack through the thickness across lanes 0-3 only leaves the layer
+    whole; so do two that pass each other, at column 20 across lanes 0-2 and at column 23
+    across lanes 2-4, each lane counting one crack but lane 2 two.  Linked by cracked cells
+    along lane 2 between them, they cut the layer in two.  A particle cut out by cracks
+    around it (debris) is no piece."""
+    partial = [(20, ln, ROWS) for ln in range(LANES - 1)]
+    vector, _ = measure(3, [], lanes=partial)
+    assert vector[11] == pytest.approx((LANES - 1) / LANES, rel=1e-12)
+    assert vector[16] == 1
+    passing = [(20, ln, ROWS) for ln in range(3)] + [(23, ln, ROWS) for ln in range(2, LANES)]
+    vector, _ = measure(3, [], lanes=passing)
+    assert vector[11] == pytest.approx((LANES + 1) / LANES, rel=1e-12)
+    assert vector[16] == 1
+    link = [(c, 2, r) for c in (21, 22) for r in range(ROWS)]
+    vector, _ = measure(3, [], lanes=passing, lane_cells=link)
+    assert vector[16] == 2
+    # the top particle of column 30, lane 2 cut out by its 5 face neighbours below and beside
+    around = [(29, 2, 0), (31, 2, 0), (30, 1, 0), (30, 3, 0), (30, 2, 1)]
+    vector, _ = measure(3, [], lane_cells=around)
+    assert vector[16] == 1
+    vector, _ = measure(3, [], lane_cells=around, keywords="piece 0")
+    assert vector[16] == 2
+    assert vector[17] == pytest.approx(1e-3, rel=1e-12)
 
 
 def test_a_crack_that_wanders_across_the_width_crosses_every_lane():

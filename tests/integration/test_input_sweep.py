@@ -331,7 +331,8 @@ STYLES = {
                 ("threshold", Keyword("threshold")),
                 ("0.5", Real("threshold", 0.0, 1.0, True, False)),
                 ("open", Keyword("open")), ("0.9", Real("open", 0.0, 1.0, True, False)),
-                ("depth", Keyword("depth")), ("1e-3", Real("depth", lo=0.0, lo_open=False))]),
+                ("depth", Keyword("depth")), ("1e-3", Real("depth", lo=0.0, lo_open=False)),
+                ("piece", Keyword("piece")), ("2e-3", Real("piece", lo=0.0, lo_open=False))]),
 }
 
 def variants(style):
