@@ -445,16 +445,19 @@ void ComputeSPHCracks::label_clusters(const std::vector<double> &grid, int lanes
   for (int seed = 0; seed < ncells; seed++) {
     if (cluster[seed] >= 0 || !member(seed)) continue;
     int lowest = nrows - 1;
-    fill_cluster(seed, static_cast<int>(cluster_depth.size()), member, [&](int here, auto &reach) {
+    fill_cluster(seed, static_cast<int>(cluster_depth.size()), member, [&](int here, int *next) {
       const int r = here % nrows, l = (here / nrows) % lanes, c = here / (nrows * lanes);
       lowest = MIN(lowest, r);
+      int count = 0;
       for (int dc = -1; dc <= 1; dc++)
         for (int dl = -1; dl <= 1; dl++)
           for (int dr = -1; dr <= 1; dr++) {
             const int nc = c + dc, nl = l + dl, nr = r + dr;
-            if (nc >= 0 && nc < ncolumns && nl >= 0 && nl < lanes && nr >= 0 && nr < nrows)
-              reach((nc * lanes + nl) * nrows + nr);
+            if ((dc || dl || dr) && nc >= 0 && nc < ncolumns && nl >= 0 && nl < lanes && nr >= 0 &&
+                nr < nrows)
+              next[count++] = (nc * lanes + nl) * nrows + nr;
           }
+      return count;
     });
     cluster_depth.push_back(nrows - lowest);
   }
@@ -481,19 +484,21 @@ int ComputeSPHCracks::count_pieces(double min_particles, int &shortest_columns)
     if (cluster[seed] >= 0 || !member(seed)) continue;
     double particles = 0.0;
     int first = ncolumns, last = -1;
-    fill_cluster(seed, label++, member, [&](int here, auto &reach) {
+    fill_cluster(seed, label++, member, [&](int here, int *next) {
       particles += lane_cells[PER_CELL * here + PARTICLES];
       const int index[3] = {here / steps[0], (here / nrows) % nlanes, here % nrows};
       first = MIN(first, index[0]);
       last = MAX(last, index[0]);
+      int count = 0;
       for (int axis = 0; axis < 3; axis++)
         for (int dir = -1; dir <= 1; dir += 2) {
           const int moved = index[axis] + dir;
-          if (moved >= 0 && moved < extents[axis]) reach(here + dir * steps[axis]);
+          if (moved >= 0 && moved < extents[axis]) next[count++] = here + dir * steps[axis];
         }
+      return count;
     });
-    // half a particle of slack: the slice's share of the particles is rarely a whole number
-    if (particles < min_particles - 0.5) continue;
+    // a piece of exactly the slice's particles counts, whatever the round-off of their number
+    if (particles < min_particles * (1.0 - 1e-9)) continue;
     const int span = last - first + 1;
     shortest_columns = pieces == 0 ? span : MIN(shortest_columns, span);
     pieces++;
@@ -503,24 +508,26 @@ int ComputeSPHCracks::count_pieces(double min_particles, int &shortest_columns)
 
 /* ----------------------------------------------------------------------
    flood fill from cell seed: every cell that member() accepts and that
-   visit(cell, reach) reaches, directly or through others, takes label
+   the cells' neighbours, visit(cell, next) writing them into next and
+   returning how many, reach from it takes label
 ------------------------------------------------------------------------- */
 
 template <typename Member, typename Visit>
 void ComputeSPHCracks::fill_cluster(int seed, int label, Member member, Visit visit)
 {
-  auto reach = [&](int next) {
-    if (cluster[next] >= 0 || !member(next)) return;
-    cluster[next] = label;
-    pending.push_back(next);
-  };
+  int next[26];    // the most a cell has: sides, edges and corners in 3D
   pending.clear();
   pending.push_back(seed);
   cluster[seed] = label;
   while (!pending.empty()) {
     const int here = pending.back();
     pending.pop_back();
-    visit(here, reach);
+    const int count = visit(here, next);
+    for (int k = 0; k < count; k++) {
+      if (cluster[next[k]] >= 0 || !member(next[k])) continue;
+      cluster[next[k]] = label;
+      pending.push_back(next[k]);
+    }
   }
 }
 

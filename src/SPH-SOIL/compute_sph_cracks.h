@@ -48,7 +48,7 @@ class ComputeSPHCracks : public Compute {
   // per cell, PER_CELL sums: lane_cells of columns x lanes x rows, cells of columns x rows
   // (each column's cells summed over its lanes, all of the width)
   std::vector<double> local_cells, lane_cells, cells;
-  std::vector<int> cluster;          // per cell: its cluster of cracked cells, or -1
+  std::vector<int> cluster;          // per cell: its cluster of cracked cells or piece, or -1
   std::vector<int> cluster_depth;    // per cluster: rows it reaches down from the top
   std::vector<int> pending;          // cells still to visit while labelling
   std::vector<double> positions;     // of the cracks counted

@@ -129,9 +129,12 @@ def test_pieces_are_what_the_cracks_cut_off(dim):
     vector, _ = measure(dim, [(10, ROWS), (13, ROWS)], keywords="piece 3e-3")
     assert vector[16] == 2
     assert vector[17] == pytest.approx(10e-3, rel=1e-12)    # columns 0-9
-    # the sliver holds exactly a 2 mm slice's particles, so it counts from piece 2e-3
+    # the sliver holds exactly a 2 mm slice's particles: it counts from piece 2e-3, not from
+    # a slice 2.05 mm long (16 particles of 16.4 in 2D, 80 of 82 in 3D)
     vector, _ = measure(dim, [(10, ROWS), (13, ROWS)], keywords="piece 2e-3")
     assert vector[16] == 3
+    vector, _ = measure(dim, [(10, ROWS), (13, ROWS)], keywords="piece 2.05e-3")
+    assert vector[16] == 2
     vector, _ = measure(dim, [(20, ROWS)], debonded_columns=range(15, 26))
     assert vector[16] == 2
     vector, _ = measure(dim, [(c, ROWS) for c in range(40)])
@@ -265,6 +268,9 @@ def test_a_crack_that_wanders_is_as_deep_as_its_path(dim):
     assert np.allclose(array[:2, 0], [10.5e-3, 25.5e-3], rtol=1e-12)
     assert np.allclose(array[:2, 1], [1.0, 4 / ROWS])
     assert np.array_equal(array[:2, 2], [1.0, 0.0])
+    # the stair cuts the layer in two: the intact cells on its two sides touch only by
+    # corners (or edges) where it steps, and pieces join by faces; the branch cuts nothing
+    assert vector[16] == 2
     # two cracks that do not touch stay apart, however close: columns 30 and 32
     vector, _ = measure(dim, [(30, 3), (32, ROWS)])
     assert vector[0] == 2 and vector[4] == 1
