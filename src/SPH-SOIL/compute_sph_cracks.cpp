@@ -507,9 +507,9 @@ int ComputeSPHCracks::count_pieces(double min_particles, int &shortest_columns)
 }
 
 /* ----------------------------------------------------------------------
-   flood fill from cell seed: every cell that member() accepts and that
-   the cells' neighbours, visit(cell, next) writing them into next and
-   returning how many, reach from it takes label
+   flood fill from cell seed: label every cell that member() accepts and
+   that seed reaches through such cells; visit(cell, next) writes a
+   cell's neighbours into next and returns how many
 ------------------------------------------------------------------------- */
 
 template <typename Member, typename Visit>
