@@ -6,9 +6,9 @@ pictures, and with more than one spacing or ramp a table of the same measures an
 cracks' positions against dx and ramp: a count is a result once it holds between the two
 finest spacings and the two slowest ramps.
 
-    /usr/bin/python3 study.py --dim 3 --dx 1e-3 --np 2          # coarse 3D, hours
+    /usr/bin/python3 study.py --dim 3 --dx 1e-3 --np 2          # coarse 3D, ~15 min
     /usr/bin/python3 study.py --dim 2 --dx 0.5e-3               # 2D section, ~20 min
-    /usr/bin/python3 study.py --dim 3 --dx 0.5e-3 --np 2        # the paper's resolution, a day
+    /usr/bin/python3 study.py --dim 3 --dx 0.5e-3 --np 2        # the paper's resolution, hours
     /usr/bin/python3 study.py --dim 2 --h 0.008 --dx 1e-3 0.5e-3 0.25e-3 --jobs 2
                                                    # resolution study, ~1 h on 2 cores
     /usr/bin/python3 study.py --dim 2 --h 0.004 --dx 0.5e-3 0.25e-3 --ramp 0.05 0.2 \

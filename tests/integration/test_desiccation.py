@@ -82,19 +82,23 @@ CURL = {2: 0.1 * 0.5e-3, 3: 0.1 * 1e-3}
 SHORT_MOULD = {"dx": 1e-3, "ramp": 0.005, "settle": 0.001, "strain": 0.01, "images": "no"}
 
 
-# what -var procedure paper stands for, given one by one
+# what -var procedure paper stands for, given one by one; the 3D mould's defaults add the
+# taper, the strength field and a longer step, which the paper's procedure leaves out
 PAPER_PROCEDURE = {"model": "brittle", "control": 0, "damping": 0, "gravity": "no", "tau": 0,
                    "hourglass": 0, "rest": 0}
+PAPER_PROCEDURE_3D = {**PAPER_PROCEDURE, "taper": 0, "weibull": 0, "cfl": 0.3}
 
 
-def test_paper_procedure_is_its_settings(lmp_run):
+@pytest.mark.parametrize("mould", [MOULD_2D, MOULD_3D], ids=["2d", "3d"])
+def test_paper_procedure_is_its_settings(lmp_run, mould):
     """-var procedure paper runs the mould exactly as its settings given one by one: the same
     record and the same particles, bit for bit."""
     runs = {}
-    for name, settings in (("switch", {"procedure": "paper"}), ("settings", PAPER_PROCEDURE)):
+    paper = PAPER_PROCEDURE if mould is MOULD_2D else PAPER_PROCEDURE_3D
+    for name, settings in (("switch", {"procedure": "paper"}), ("settings", paper)):
         folder = lmp_run.workdir / name
         folder.mkdir()
-        lmp_run(MOULD_2D, variables={**SHORT_MOULD, **settings, "out": folder},
+        lmp_run(mould, variables={**SHORT_MOULD, **settings, "out": folder},
                 log=f"{folder}/log.lammps")
         runs[name] = [(folder / f).read_text() for f in ("cracks.dat", "soil.dump", "log.lammps")]
     # the commands the switch's run executed, variables substituted
@@ -104,6 +108,8 @@ def test_paper_procedure_is_its_settings(lmp_run):
     assert not any({"shear_strength", "gravity", "viscous", "control", "halt"} & set(words)
                    for words in executed)
     assert ["pair_style", "sph/solid", "0.001", "hourglass", "0"] in executed
+    assert ["fix", "integrate", "soil", "sph/solid", "cfl", "0.3"] in executed
+    assert not any("property/atom" in words for words in executed)
     assert runs["switch"][:2] == runs["settings"][:2]
 
 
@@ -231,8 +237,10 @@ def test_nonlocal_onset_and_crack_speed_reach_the_damage(lmp_run, mould):
                    variables={"nonlocal": 2e-3, "speed": 0.3, "dx": 1e-3, "images": "no",
                               "dumps": "no"})
     log = (lmp_run.workdir / "log.lammps").read_text()
-    assert re.search(r"^fix\s+damage soil sph/damage energy \* 0.02\s+nonlocal 0.002 speed 0.3$",
-                     log, re.M)
+    # the 3D mould's defaults add the fixed split and the strength field
+    defaults = r"\s+" if mould is MOULD_2D else " split fixed 0 friction 0 strength_field d_strength "
+    assert re.search(rf"^fix\s+damage soil sph/damage energy \* 0.02{defaults}nonlocal 0.002 "
+                     r"speed 0.3$", log, re.M)
     assert re.search(r"^comm_modify cutoff 0.0030", log, re.M)
 
 def mould_2d(lmp_run, h, nprocs=1):
