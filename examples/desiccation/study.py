@@ -22,6 +22,7 @@ Needs the build (build/lmp) and Debian's python3-numpy and python3-matplotlib.
 import argparse
 import os
 import pathlib
+import re
 import subprocess
 import sys
 import time
@@ -53,8 +54,12 @@ def run_case(lmp, args, h, dx, ramp, folder):
     subprocess.run(cmd, cwd=folder, env=env, check=True)
     wall = time.time() - start
     last = np.loadtxt(folder / "cracks.dat")[-1]
-    natoms = next(int(l.split()[1]) for l in open(folder / "log.lammps")
+    log = (folder / "log.lammps").read_text()
+    natoms = next(int(l.split()[1]) for l in log.splitlines()
                   if l.startswith("Created") and "atoms" in l)
+    # the interface's shear strength as the run set it (none: a bonded base)
+    interface = re.search(r"^\s*fix\s+base base sph/wall .*shear_strength ([-+.\deE]+)\s*$", log,
+                          re.M)
     positions = last_crack_positions(folder / "crack_positions.dat")[:, 0]
     return {"h": h, "dx": dx, "ramp": ramp, "positions": np.sort(positions),
             "cracks": int(last[2]), "spacing": last[3], "damaged": last[4],
@@ -64,7 +69,16 @@ def run_case(lmp, args, h, dx, ramp, folder):
             "lane_mean_gap": last[16], "lane_spread": last[17], "pieces": int(last[18]),
             "shortest_piece": last[19], "wall": wall,
             "loop": sum(loop_times(folder / "log.lammps")),
-            "soil_particles": natoms}
+            "soil_particles": natoms, "tau": float(interface.group(1)) if interface else 0.0}
+
+
+def tensile_strength(material="mining_waste"):
+    """sigma_t (Pa) of the examples' soil, from the material file they read."""
+    for line in open(ROOT / "potentials" / "mining_waste.sphsoil"):
+        words = line.split()
+        if words and words[0] == material:
+            return float(words[4])
+    raise ValueError(f"no material {material} in potentials/mining_waste.sphsoil")
 
 
 def main():
@@ -126,12 +140,22 @@ def write_thickness_table(args, dx, ramp, tag, rows, doc):
     import matplotlib.pyplot as plt
     hs = np.array([r["h"] for r in rows]) * 1e3
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.5))
-    a1.plot(hs, [r["cracks"] for r in rows], "o-")
+    a1.plot(hs, [r["cracks"] for r in rows], "o-", label="cracks")
+    a1.plot(hs, [r["pieces"] for r in rows], "s--", label="pieces")
     a1.set_xlabel("layer thickness h (mm)")
     length = float(dict(setting.split("=", 1) for setting in args.set).get("length", 0.1))
-    a1.set_ylabel(f"cracks along the {length:g} m mould")
+    a1.set_ylabel(f"along the {length:g} m mould")
+    a1.legend(fontsize=8)
     a2.plot(hs, [1e3 * r["spacing"] for r in rows], "o-", label="SPH")
-    a2.fill_between(hs, hs, 3 * hs, alpha=0.2, label="spacing / h from 1 to 3")
+    # saturated spacing of bonded layers (doc/references.md section 7)
+    a2.fill_between(hs, 0.8 * hs, 1.2 * hs, alpha=0.2, label="saturated (layered rock): 0.8 to 1.2 h")
+    taus = {r["tau"] for r in rows}
+    if len(taus) == 1 and min(taus) > 0:
+        # a slipping base: a piece longer than 2 h sigma_t / tau cracks again, so the pieces
+        # lie between half that and that
+        slip = 2 * hs * tensile_strength() / taus.pop()
+        a2.fill_between(hs, slip / 2, slip, alpha=0.2,
+                        label=f"slip bound on {rows[0]['tau']:g} Pa: l_c / 2 to l_c")
     a2.set_xlabel("layer thickness h (mm)")
     a2.set_ylabel("mean crack spacing (mm)")
     a2.legend(fontsize=8)
