@@ -146,7 +146,10 @@ def write_thickness_table(args, dx, ramp, tag, rows, doc):
     length = float(dict(setting.split("=", 1) for setting in args.set).get("length", 0.1))
     a1.set_ylabel(f"along the {length:g} m mould")
     a1.legend(fontsize=8)
-    a2.plot(hs, [1e3 * r["spacing"] for r in rows], "o-", label="SPH")
+    # the length over the pieces, which the slip bound speaks of (cracks that cut nothing,
+    # partial or unlinked, do not shorten a piece)
+    a2.plot(hs, [1e3 * length / r["pieces"] if r["pieces"] else np.nan for r in rows], "o-",
+            label="SPH: length / pieces")
     # saturated spacing of bonded layers (doc/references.md section 7)
     a2.fill_between(hs, 0.8 * hs, 1.2 * hs, alpha=0.2, label="saturated (layered rock): 0.8 to 1.2 h")
     taus = {r["tau"] for r in rows}
@@ -157,7 +160,7 @@ def write_thickness_table(args, dx, ramp, tag, rows, doc):
         a2.fill_between(hs, slip / 2, slip, alpha=0.2,
                         label=f"slip bound on {rows[0]['tau']:g} Pa: l_c / 2 to l_c")
     a2.set_xlabel("layer thickness h (mm)")
-    a2.set_ylabel("mean crack spacing (mm)")
+    a2.set_ylabel("mean piece length (mm)")
     a2.legend(fontsize=8)
     fig.suptitle(f"{args.dim}D, dx = {dx * 1e3:g} mm, ramp {ramp:g} s, shrinkage rule {args.rule}")
     fig.tight_layout()
