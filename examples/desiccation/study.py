@@ -151,7 +151,8 @@ def write_thickness_table(args, dx, ramp, tag, rows, doc):
     a2.plot(hs, [1e3 * length / r["pieces"] if r["pieces"] else np.nan for r in rows], "o-",
             label="SPH: length / pieces")
     # saturated spacing of bonded layers (doc/references.md section 7)
-    a2.fill_between(hs, 0.8 * hs, 1.2 * hs, alpha=0.2, label="saturated (layered rock): 0.8 to 1.2 h")
+    a2.fill_between(hs, 0.8 * hs, 1.2 * hs, alpha=0.2,
+                    label="saturated (layered rock): 0.8 to 1.2 h")
     taus = {r["tau"] for r in rows}
     if len(taus) == 1 and min(taus) > 0:
         # a slipping base: a piece longer than 2 h sigma_t / tau cracks again, so the pieces
