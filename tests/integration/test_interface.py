@@ -136,6 +136,75 @@ def test_mould_stress_builds_up_at_tau_over_h(lmp_run):
     assert mean.max() == pytest.approx(tau * length / (2 * h), rel=0.10)
 
 
+# the tensile strength of the interface, and the pull off the base that would just reach it
+# at the plane: sigma_n = rho a h
+TENSION = 100.0
+BREAK = TENSION / (RHO * HEIGHT)
+
+
+def pull_block(lmp_run, pull, strength=TENSION, dimension=2):
+    """The block pulled off the base by a body force along the normal that grows to pull
+    over 2 ms (7 of the block's periods on the base, so that it barely overshoots)."""
+    text = block(dimension, pull * BREAK, (0, 0))
+    normal = "y" if dimension == 2 else "z"
+    keyword = f" tensile_strength {strength}" if strength else ""
+    text = text.replace(f"shear_strength {TAU}\n", f"shear_strength {TAU}{keyword}\n")
+    up = "0 1 0" if dimension == 2 else "0 0 1"
+    text = text.replace(f"fix             push soil gravity {pull * BREAK} vector 0 0 0",
+                        f"variable        pull equal {pull * BREAK}*ternary(time<2e-3,time/2e-3,1)\n"
+                        f"fix             push soil gravity v_pull vector {up}")
+    text = text.replace("variable        vy equal vcm(soil,y)",
+                        f"variable        vy equal vcm(soil,{normal})")
+    if strength:
+        text = text.replace("f_base[3]\n", "f_base[3] f_base[4]\n")
+    text = text.replace("thermo          200", "thermo          10")
+    lmp_run.script(text, name="in.pull")
+    return thermo_runs(lmp_run.workdir / "log.lammps")[-1]
+
+
+@pytest.mark.parametrize("dimension", [2, 3])
+def test_block_is_held_below_the_tensile_strength(lmp_run, dimension):
+    """Pulled off the base at 0.8 times the pull the tensile strength holds, the block stays:
+    no bond breaks, and it keeps still."""
+    thermo = pull_block(lmp_run, 0.8, dimension=dimension)
+    print(f"{dimension}D: broken {thermo['f_base[4]'].max():.0f}, speed off the base at the end "
+          f"{thermo['v_vy'][-1]:.3e} m/s")
+    assert thermo["f_base[4]"].max() == 0
+    # a free block would be moving off at 0.8 BREAK (t - 1 ms), 0.13 m/s
+    assert abs(thermo["v_vy"][-1]) < 1e-3 * 0.8 * BREAK * (thermo["Time"][-1] - 1e-3)
+
+
+@pytest.mark.parametrize("dimension", [2, 3])
+def test_block_lets_go_above_the_tensile_strength(lmp_run, dimension):
+    """At 1.25 times that pull every bond of the first row breaks, and the block leaves the
+    base with the whole pull's acceleration: nothing holds it back.  The bonds are judged on
+    the normal stress the first row carries, which in the middle of the block is 1.05 times
+    the traction at the plane (rho a h): the last bond breaks before the pull reaches the
+    strength at the plane, the first ones (at the ends, where the stress concentrates) after
+    0.8 of it, the pull that the interface holds."""
+    thermo = pull_block(lmp_run, 1.25, dimension=dimension)
+    time = thermo["Time"]
+    late = time > 0.004
+    acceleration = np.polyfit(time[late], thermo["v_vy"][late], 1)[0]
+    contact = round(LENGTH / DX) * (1 if dimension == 2 else round(WIDTH / DX))
+    print(f"{dimension}D: broken {thermo['f_base[4]'][-1]:.0f} of {contact}, acceleration "
+          f"{acceleration:.3f} m/s^2, the pull {1.25 * BREAK:.3f}")
+    first, last = np.argmax(thermo["f_base[4]"] > 0), np.argmax(thermo["f_base[4]"] == contact)
+    first_at, last_at = (1.25 * min(1.0, time[k] / 2e-3) for k in (first, last))
+    print(f"{dimension}D: the first bond broken at a pull of {first_at:.3f}, the last at "
+          f"{last_at:.3f} times sigma_n / (rho h)")
+    assert thermo["f_base[4]"][-1] == contact
+    assert 0.8 < first_at <= last_at <= 1.0
+    assert acceleration == pytest.approx(1.25 * BREAK, rel=0.02)
+
+
+def test_block_without_tensile_strength_holds_the_same_pull(lmp_run):
+    """Without a tensile strength the interface carries any tension (the soil's strength
+    alone limits it, fix sph/damage): the pull that lifts the block above leaves it still."""
+    thermo = pull_block(lmp_run, 1.25, strength=0)
+    assert abs(thermo["v_vy"][-1]) < 1e-3 * 1.25 * BREAK * (thermo["Time"][-1] - 1e-3)
+
+
 @pytest.mark.parametrize("dimension, tau", [(2, 0.0), (3, 0.0), (3, TAU)])
 def test_a_particle_that_carries_no_stress_rests_on_the_plane(lmp_run, dimension, tau):
     """A particle that no pair reaches (as a fully cracked one cut from its neighbours in a
