@@ -45,9 +45,6 @@ constexpr double DEFAULT_STIFFNESS_FACTOR = 2.0;
 // modulus, is the normal stiffness of that half spacing of soil, stable at the CFL step
 constexpr double CONTACT_GAP = 0.25;
 constexpr double CONTACT_STIFFNESS_FACTOR = 2.0;
-// a particle whose bond broke rests on the plane's contact alone, which then holds it where
-// the first row sits, dp/2 above the plane, and not a quarter spacing lower
-constexpr double BROKEN_CONTACT_GAP = 0.5;
 }    // namespace
 
 /* ----------------------------------------------------------------------
@@ -306,7 +303,7 @@ void FixSPHWall::post_force(int /*vflag*/)
   const int *mask = atom->mask;
   const imageint *image = atom->image;
   const double contact = CONTACT_DEPTH * spacing, inv_spacing = 1.0 / spacing;
-  const double gap = CONTACT_GAP * spacing, broken_gap = BROKEN_CONTACT_GAP * spacing;
+  const double gap = CONTACT_GAP * spacing;
   double held = 0.0, slipping = 0.0, traction_sum = 0.0, broken_count = 0.0;
 
   for (int i = 0; i < atom->nlocal; i++) {
@@ -314,9 +311,8 @@ void FixSPHWall::post_force(int /*vflag*/)
     const double distance = distance_inside(x[i]);
     // the particle's share of the plane: its volume over the spacing
     const double area = rmass[i] / rho[i] * inv_spacing;
-    const double contact_gap = bond_broken(i) ? broken_gap : gap;
     f[i][axis] +=
-        side * area * SPHSoil::contact_pressure(distance, contact_gap, contact_stiffness[type[i]]);
+        side * area * SPHSoil::contact_pressure(distance, gap, contact_stiffness[type[i]]);
     if (!slips()) continue;
     if (bond && distance < contact && !bond_broken(i)) {
       // the normal stress the particle carries is the traction across the plane under it

@@ -645,6 +645,8 @@ void PairSPHSolid::wall_velocity_difference(int a, const FixSPHWall *wall, doubl
   if (wall->slips())
     for (int k = 0; k < 3; k++)
       if (k != wall->normal_axis()) dv[k] = 0.0;
+  // nor does a broken bond hold the particle to the plane
+  if (wall->bond_broken(a)) dv[wall->normal_axis()] = 0.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -749,9 +751,6 @@ void PairSPHSolid::wall_gradient_sums(int from, int to, double **rows, double *d
   for (int k = from; k < to; k++) {
     const int a = wall_group_atom[k];
     const FixSPHWall *wall = walls[wall_group_wall[k]];
-    // a column whose bond broke meets the plane through fix sph/wall's contact alone: the
-    // virtual particles leave it as a free surface
-    if (wall->bond_broken(a)) continue;
     const double *xa = x[a];
     const double inside = wall->distance_inside(xa), beta_max = wall->beta_max();
     // sums of V_b beta_ab grad_a W_ab, m_b beta_ab grad_a W_ab and V_b gw del (x) del
@@ -1679,7 +1678,6 @@ void PairSPHSolid::wall_forces(int from, int to, double **f, void *tally_context
   for (int k = from; k < to; k++) {
     const int a = wall_group_atom[k];
     const FixSPHWall *wall = walls[wall_group_wall[k]];
-    if (wall->bond_broken(a)) continue;    // as in wall_gradient_sums()
     const double *xa = x[a];
     const double inside = wall->distance_inside(xa), beta_max = wall->beta_max();
     const double *speed_a = mean_sound_speed[type[a]];
@@ -1699,6 +1697,8 @@ void PairSPHSolid::wall_forces(int from, int to, double **f, void *tally_context
           mirrored[PTERM + 3 * n + c] = mirrored[PTERM + 3 * c + n] = 0.0;
           mirrored[RTERM + voigt[n][c]] = 0.0;
         }
+      // nor does a broken bond pass on the normal stress across the plane
+      if (wall->bond_broken(a)) mirrored[PTERM + 4 * n] = mirrored[RTERM + voigt[n][n]] = 0.0;
       terms = mirrored;
     }
 

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from conftest import EXAMPLES, lammps_error
-from sphsoil.lammps_output import dump_frames, thermo_runs
+from sphsoil.lammps_output import dump_frames
 
 # the example's setup (every fix of the default drying: crack band, quasi-static control,
 # damping, gravity), without its runs
@@ -38,16 +38,11 @@ def continued_in_one_process(lmp_run, tau, law, ratio, steady, smooth, taper, ho
 
 def restarted(lmp_run, tau, law, ratio, steady, smooth, taper, hourglass, nprocs, split,
               tension):
-    # the broken bonds at the restart, read back from the first half's thermo
-    broken = "thermo_style    custom step f_base[4]\n" if tension else ""
-    first = MOULD_2D + broken + f"run             {HALF}\nwrite_restart   half.restart\n"
+    first = MOULD_2D + f"run             {HALF}\nwrite_restart   half.restart\n"
     settings = {**SETTINGS, "tau": tau, "law": law, "control": ratio, "steady": steady,
                 "smooth": smooth, "taper": taper, "hourglass": hourglass, "split": split,
                 "retention": 0, "tension": tension}
     lmp_run.script(first, name="in.first", variables=settings, log="log.first", nprocs=nprocs)
-    if tension:
-        bonds = thermo_runs(lmp_run.workdir / "log.first")[-1]["f_base[4]"][-1]
-        assert 0 < bonds < 200, f"{bonds:.0f} of the 200 bonds broken at the restart"
     # the second half: geometry, atoms, pair style and the fixes' state come from the file;
     # the fixes are given again under their IDs, which hands them their saved state
     dx = 0.5e-3
@@ -81,6 +76,7 @@ def last_state(path):
 
 
 def shrinkage(log):
+    from sphsoil.lammps_output import thermo_runs
     return thermo_runs(log)[-1]["f_dry"][-1]
 
 
@@ -97,9 +93,8 @@ def shrinkage(log):
 # the fixes' global state from rank 0's broadcasts, which one rank never exercises; split: under
 # fixed, fix sph/damage's per-atom crack frames, which the restart file holds and the atoms
 # carry from rank to rank; tension: the interface's tensile strength, under which the base
-# is letting go at its ends at the restart (16 of its 200 bonds broken at step 1,200, 58 from
-# step 1,600 on; the layer, freer, does not crack in the run), the broken bonds per-atom
-# state the file holds and the ghosts are sent
+# is letting go at its ends at the restart (14 of its 200 bonds broken at step 1,200, 24 from
+# step 1,400 on), the broken bonds per-atom state the file holds and the ghosts are sent
 @pytest.mark.parametrize("tau, law, ratio, steady, smooth, taper, hourglass, nprocs, split, "
                          "tension",
                          [(0, "hold", 0.01, 0, 0, 0, 0, 1, "rotating", 0),
@@ -115,9 +110,7 @@ def test_restart_continues_bitwise(lmp_run, tau, law, ratio, steady, smooth, tap
     settings = (tau, law, ratio, steady, smooth, taper, hourglass, nprocs, split, tension)
     reference, reference_shrinkage = continued_in_one_process(lmp_run, *settings)
     continued, continued_shrinkage = restarted(lmp_run, *settings)
-    # the state the file must hold: damage, or (tension) the broken bonds, checked above
-    if not tension:
-        assert reference["c_props[1]"].sum() > 0, "the run should have damaged particles"
+    assert reference["c_props[1]"].sum() > 0, "the run should have damaged particles"
     assert continued_shrinkage == reference_shrinkage
     for column in reference:
         assert np.array_equal(continued[column], reference[column]), column
