@@ -56,9 +56,8 @@ constexpr double CONTACT_STIFFNESS_FACTOR = 2.0;
 FixSPHWall::FixSPHWall(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), axis(2), side(1), plane(0.0), wall_velocity{0.0, 0.0, 0.0},
     max_beta(DEFAULT_BETA_MAX), interface_shear(0.0), interface_tension(0.0), stiffness_given(0.0),
-    spacing(0.0), material_groupbits(0), pair(nullptr), anchor(nullptr), bond(nullptr),
-    column(nullptr), anchor_rows(0), held_local{0.0, 0.0, 0.0, 0.0}, dtv(0.0),
-    neighbor_build_count(0)
+    spacing(0.0), material_groupbits(0), pair(nullptr), anchor(nullptr), broken(nullptr),
+    anchor_rows(0), held_local{0.0, 0.0, 0.0, 0.0}, dtv(0.0), neighbor_build_count(0)
 {
   if (narg < 5) utils::missing_cmd_args(FLERR, "fix sph/wall", error);
   restart_global = 1;    // a moving wall's plane is state
@@ -120,11 +119,11 @@ FixSPHWall::FixSPHWall(LAMMPS *lmp, int narg, char **arg) :
                "strong as the soil");
 
   if (slips()) {
-    // the anchors (and bonds) are per-atom state: they move with the atoms and go into
-    // restart files; pair sph/solid reads the bonds of ghosts too
+    // the anchors (and broken bonds) are per-atom state: they move with the atoms and go
+    // into restart files; pair sph/solid reads the broken bonds of ghosts too
     restart_peratom = 1;
     create_attribute = 1;
-    if (interface_tension > 0.0) comm_forward = 2;
+    if (interface_tension > 0.0) comm_forward = 1;
     vector_flag = 1;
     size_vector = interface_tension > 0.0 ? 4 : 3;
     global_freq = 1;
@@ -143,8 +142,7 @@ FixSPHWall::~FixSPHWall()
     atom->delete_callback(id, Atom::GROW);
     atom->delete_callback(id, Atom::RESTART);
     memory->destroy(anchor);
-    memory->destroy(bond);
-    memory->destroy(column);
+    memory->destroy(broken);
   }
 }
 
@@ -241,9 +239,7 @@ void FixSPHWall::setup(int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   the columns whose bond has broken, for the pair's wall sums of this step:
-   each atom's column from its reference position, sent to the ghosts with
-   the bonds, and the broken ones among local and ghost atoms gathered
+   the ghosts' broken bonds, for the pair's wall sums of this step
 ------------------------------------------------------------------------- */
 
 void FixSPHWall::setup_pre_force(int vflag)
@@ -253,18 +249,7 @@ void FixSPHWall::setup_pre_force(int vflag)
 
 void FixSPHWall::pre_force(int /*vflag*/)
 {
-  double **x0 = atom->x0;
-  // the axes along the plane: in 2D the other one of x and y
-  const bool planar = domain->dimension == 2;
-  const int across = planar ? 1 - axis : (axis + 1) % 3, along = (axis + 2) % 3;
-  const double inv_spacing = 1.0 / spacing;
-  for (int i = 0; i < atom->nlocal; i++)
-    column[i] = SPHSoil::column_index(x0[i][across] * inv_spacing,
-                                      planar ? 0.0 : x0[i][along] * inv_spacing);
   comm->forward_comm(this);
-  broken_columns.clear();
-  for (int i = 0; i < atom->nlocal + atom->nghost; i++)
-    if (bond[i] == BROKEN) broken_columns.insert(static_cast<long long>(column[i]));
 }
 
 /* ----------------------------------------------------------------------
@@ -314,18 +299,15 @@ void FixSPHWall::post_force(int /*vflag*/)
     f[i][axis] +=
         side * area * SPHSoil::contact_pressure(distance, gap, contact_stiffness[type[i]]);
     if (!slips()) continue;
-    if (bond && distance < contact && !bond_broken(i)) {
+    if (broken && !(broken[i] > 0.0) && distance < contact) {
       // the normal stress the particle carries is the traction across the plane under it
       // (Voigt order: xx, yy, zz first)
       double carried[6];
       pair->carried_stress(i, carried);
-      if (carried[axis] > interface_tension) {
-        bond[i] = BROKEN;
-        broken_columns.insert(static_cast<long long>(column[i]));
-      }
+      if (carried[axis] > interface_tension) broken[i] = 1.0;
     }
-    if (bond && bond[i] == BROKEN) broken_count += 1.0;
-    if (!(distance < contact) || bond_broken(i)) {
+    if (broken && broken[i] > 0.0) broken_count += 1.0;
+    if (!(distance < contact) || (broken && broken[i] > 0.0)) {
       release_anchors(i, i + 1);    // lifted off or broken: it lets go
       continue;
     }
@@ -416,14 +398,11 @@ void FixSPHWall::release_anchors(int from, int to)
 void FixSPHWall::grow_arrays(int nmax)
 {
   memory->grow(anchor, nmax, 3, "sph/wall:anchor");
-  if (interface_tension > 0.0) {
-    memory->grow(bond, nmax, "sph/wall:bond");
-    memory->grow(column, nmax, "sph/wall:column");
-  }
+  if (interface_tension > 0.0) memory->grow(broken, nmax, "sph/wall:broken");
   if (nmax > anchor_rows) {
     release_anchors(anchor_rows, nmax);
-    if (bond)
-      for (int i = anchor_rows; i < nmax; i++) bond[i] = BONDED;
+    if (broken)
+      for (int i = anchor_rows; i < nmax; i++) broken[i] = 0.0;
   }
   anchor_rows = nmax;
 }
@@ -433,7 +412,7 @@ void FixSPHWall::grow_arrays(int nmax)
 void FixSPHWall::set_arrays(int i)
 {
   release_anchors(i, i + 1);
-  if (bond) bond[i] = BONDED;
+  if (broken) broken[i] = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -441,30 +420,22 @@ void FixSPHWall::set_arrays(int i)
 void FixSPHWall::copy_arrays(int i, int j, int /*delflag*/)
 {
   for (int k = 0; k < 3; k++) anchor[j][k] = anchor[i][k];
-  if (bond) bond[j] = bond[i];
+  if (broken) broken[j] = broken[i];
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixSPHWall::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
 {
-  int m = 0;
-  for (int k = 0; k < n; k++) {
-    buf[m++] = bond[list[k]];
-    buf[m++] = column[list[k]];
-  }
-  return m;
+  for (int k = 0; k < n; k++) buf[k] = broken[list[k]];
+  return n;
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixSPHWall::unpack_forward_comm(int n, int first, double *buf)
 {
-  int m = 0;
-  for (int k = 0; k < n; k++) {
-    bond[first + k] = buf[m++];
-    column[first + k] = buf[m++];
-  }
+  for (int k = 0; k < n; k++) broken[first + k] = buf[k];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -472,8 +443,8 @@ void FixSPHWall::unpack_forward_comm(int n, int first, double *buf)
 int FixSPHWall::pack_exchange(int i, double *buf)
 {
   for (int k = 0; k < 3; k++) buf[k] = anchor[i][k];
-  if (!bond) return 3;
-  buf[3] = bond[i];
+  if (!broken) return 3;
+  buf[3] = broken[i];
   return 4;
 }
 
@@ -482,8 +453,8 @@ int FixSPHWall::pack_exchange(int i, double *buf)
 int FixSPHWall::unpack_exchange(int nlocal, double *buf)
 {
   for (int k = 0; k < 3; k++) anchor[nlocal][k] = buf[k];
-  if (!bond) return 3;
-  bond[nlocal] = buf[3];
+  if (!broken) return 3;
+  broken[nlocal] = buf[3];
   return 4;
 }
 
@@ -495,7 +466,7 @@ int FixSPHWall::pack_restart(int i, double *buf)
   const int count = size_restart(0);
   buf[0] = count;
   for (int k = 0; k < 3; k++) buf[1 + k] = anchor[i][k];
-  if (bond) buf[4] = bond[i];
+  if (broken) buf[4] = broken[i];
   return count;
 }
 
@@ -508,7 +479,7 @@ void FixSPHWall::unpack_restart(int nlocal, int nth)
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
   m++;
   for (int k = 0; k < 3; k++) anchor[nlocal][k] = extra[nlocal][m++];
-  if (bond) bond[nlocal] = extra[nlocal][m];
+  if (broken) broken[nlocal] = extra[nlocal][m];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -522,7 +493,7 @@ int FixSPHWall::maxsize_restart()
 
 int FixSPHWall::size_restart(int /*nlocal*/)
 {
-  return bond ? 5 : 4;
+  return broken ? 5 : 4;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -530,5 +501,5 @@ int FixSPHWall::size_restart(int /*nlocal*/)
 double FixSPHWall::memory_usage()
 {
   return (anchor ? 3.0 : 0.0) * atom->nmax * sizeof(double) +
-      (bond ? 2.0 : 0.0) * atom->nmax * sizeof(double);
+      (broken ? 1.0 : 0.0) * atom->nmax * sizeof(double);
 }

@@ -14,7 +14,6 @@ FixStyle(sph/wall,FixSPHWall);
 
 #include "fix.h"
 
-#include <unordered_set>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -61,13 +60,11 @@ class FixSPHWall : public Fix {
   // the interface holds the particles on it by its own traction, which slips at its shear
   // strength; false: the base is bonded
   bool slips() const { return interface_shear > 0.0; }
-  // whether the interface under the column of atom i (local or ghost) has broken in
-  // tension: it then holds none of the column's particles along the normal, from the step
-  // after (valid from the fix's pre_force on)
-  bool bond_broken(int i) const
-  {
-    return bond && broken_columns.count(static_cast<long long>(column[i])) > 0;
-  }
+  // whether the interface under atom i (local or ghost) has broken in tension: it then
+  // carries compression only
+  bool bond_broken(int i) const { return broken && broken[i] > 0.0; }
+  // the speed of a particle of velocity v away from the plane, relative to the wall
+  double speed_off_plane(const double *v) const { return side * (v[axis] - wall_velocity[axis]); }
   // neighbour builds since the fix was made, counted after each build of every run, rerun
   // or minimization (neighbor->ncalls starts again from 0 at each setup): pair sph/solid
   // takes its wall pairs from the list again after each
@@ -88,12 +85,8 @@ class FixSPHWall : public Fix {
   int material_groupbits;                   // the particles the interface can hold
   class PairSPHSolid *pair;
   double **anchor;    // per atom, where the interface holds it (NaN: nowhere)
-  // per atom of the first row, whether its bond broke, a BondState (nullptr: none can)
-  enum BondState { BONDED = 0, BROKEN = 1 };
-  double *bond;
-  double *column;    // per atom, its column across the plane, from its reference position
-  std::unordered_set<long long> broken_columns;    // of local and ghost atoms, this step
-  int anchor_rows;                                 // rows of anchor (and bond) allocated
+  double *broken;     // per atom, 1 where the interface broke in tension (nullptr: it cannot)
+  int anchor_rows;    // rows of anchor (and broken) allocated
   // this rank's particles held and slipping, the sum of their tractions' magnitudes, and
   // its particles whose bond broke in tension
   double held_local[4];

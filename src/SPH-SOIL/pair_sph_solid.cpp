@@ -645,8 +645,8 @@ void PairSPHSolid::wall_velocity_difference(int a, const FixSPHWall *wall, doubl
   if (wall->slips())
     for (int k = 0; k < 3; k++)
       if (k != wall->normal_axis()) dv[k] = 0.0;
-  // nor does a broken bond hold the particle to the plane
-  if (wall->bond_broken(a)) dv[wall->normal_axis()] = 0.0;
+  // a bond broken in tension holds no particle that moves off the plane
+  if (wall->bond_broken(a) && wall->speed_off_plane(va) > 0.0) dv[wall->normal_axis()] = 0.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -1697,8 +1697,9 @@ void PairSPHSolid::wall_forces(int from, int to, double **f, void *tally_context
           mirrored[PTERM + 3 * n + c] = mirrored[PTERM + 3 * c + n] = 0.0;
           mirrored[RTERM + voigt[n][c]] = 0.0;
         }
-      // nor does a broken bond pass on the normal stress across the plane
-      if (wall->bond_broken(a)) mirrored[PTERM + 4 * n] = mirrored[RTERM + voigt[n][n]] = 0.0;
+      // nor does a bond broken in tension pass on the tension across the plane
+      if (wall->bond_broken(a) && mirrored[PTERM + 4 * n] > 0.0)
+        mirrored[PTERM + 4 * n] = mirrored[RTERM + voigt[n][n]] = 0.0;
       terms = mirrored;
     }
 

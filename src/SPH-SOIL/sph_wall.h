@@ -59,16 +59,6 @@ namespace SPHSoil {
     return distance < gap ? stiffness * (gap - distance) : 0.0;
   }
 
-  // The column of a particle across a plane, from its reference coordinates along the plane in
-  // particle spacings (0 for the second in 2D): the particles of one column share the
-  // interface under the first; one index for both, exact in a double for coordinates within
-  // +-2^25 spacings.
-  inline double column_index(double across, double along)
-  {
-    constexpr double SPAN = 33554432.0;    // 2^25
-    return (std::floor(across) + SPAN) * 2.0 * SPAN + std::floor(along) + SPAN;
-  }
-
 }    // namespace SPHSoil
 }    // namespace LAMMPS_NS
 

@@ -93,8 +93,8 @@ def shrinkage(log):
 # the fixes' global state from rank 0's broadcasts, which one rank never exercises; split: under
 # fixed, fix sph/damage's per-atom crack frames, which the restart file holds and the atoms
 # carry from rank to rank; tension: the interface's tensile strength, under which the base
-# is letting go at its ends at the restart (14 of its 200 bonds broken at step 1,200, 24 from
-# step 1,400 on), the broken bonds per-atom state the file holds and the ghosts are sent
+# has begun to let go from its ends at the restart (22 of 200 bonds broken at step 1,000, all
+# by 1,600), the broken bonds per-atom state the file holds and the ghosts are sent
 @pytest.mark.parametrize("tau, law, ratio, steady, smooth, taper, hourglass, nprocs, split, "
                          "tension",
                          [(0, "hold", 0.01, 0, 0, 0, 0, 1, "rotating", 0),
@@ -104,7 +104,7 @@ def shrinkage(log):
                           (500, "scale", 0.01, 0, 0, 0.004, 0, 1, "rotating", 0),
                           (500, "scale", 0.001, 0.001, 0, 0, 0.3, 2, "rotating", 0),
                           (500, "scale", 0.001, 0.001, 5e-4, 0, 0.3, 2, "fixed", 0),
-                          (500, "scale", 0.001, 0.001, 5e-4, 0, 0.3, 2, "fixed", 700)])
+                          (500, "scale", 0.001, 0.001, 5e-4, 0, 0.3, 2, "fixed", 300)])
 def test_restart_continues_bitwise(lmp_run, tau, law, ratio, steady, smooth, taper, hourglass,
                                    nprocs, split, tension):
     settings = (tau, law, ratio, steady, smooth, taper, hourglass, nprocs, split, tension)

@@ -63,23 +63,3 @@ TEST(ContactPressure, LinearInTheGapAndBehindThePlane)
   EXPECT_DOUBLE_EQ(contact_pressure(0.0, 0.25e-3, 1e10), 2.5e6);
   EXPECT_DOUBLE_EQ(contact_pressure(-0.1e-3, 0.25e-3, 1e10), 3.5e6);
 }
-
-using LAMMPS_NS::SPHSoil::column_index;
-
-TEST(ColumnIndex, SharedByOneColumnAndDistinctAcross)
-{
-  // reference positions in spacings, on a lattice at half-integer sites: the rows of one
-  // column share its index, and every other column has its own, on either side of zero
-  const double column = column_index(3.5, -2.5);
-  EXPECT_EQ(column_index(3.5 + 1e-9, -2.5 - 1e-9), column);
-  double seen[25];
-  int n = 0;
-  for (int i = -2; i <= 2; i++)
-    for (int j = -2; j <= 2; j++) seen[n++] = column_index(i + 0.5, j + 0.5);
-  for (int a = 0; a < n; a++)
-    for (int b = a + 1; b < n; b++) EXPECT_NE(seen[a], seen[b]);
-  // exact as a double at the far end of its range
-  const double far = column_index(33554431.5, 33554431.5);
-  EXPECT_NE(far, column_index(33554431.5, 33554430.5));
-  EXPECT_EQ(far, std::floor(far));
-}
