@@ -50,14 +50,13 @@ constexpr double CONTACT_STIFFNESS_FACTOR = 2.0;
 /* ----------------------------------------------------------------------
    fix ID group sph/wall face coord [velocity vx vy vz] [beta_max value]
                          [shear_strength tau] [shear_stiffness k]
-                         [tensile_strength sigma_n]
 ------------------------------------------------------------------------- */
 
 FixSPHWall::FixSPHWall(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), axis(2), side(1), plane(0.0), wall_velocity{0.0, 0.0, 0.0},
-    max_beta(DEFAULT_BETA_MAX), interface_shear(0.0), interface_tension(0.0), stiffness_given(0.0),
-    spacing(0.0), material_groupbits(0), pair(nullptr), anchor(nullptr), broken(nullptr),
-    anchor_rows(0), held_local{0.0, 0.0, 0.0, 0.0}, dtv(0.0), neighbor_build_count(0)
+    max_beta(DEFAULT_BETA_MAX), interface_shear(0.0), stiffness_given(0.0), spacing(0.0),
+    material_groupbits(0), anchor(nullptr), anchor_rows(0), held_local{0.0, 0.0, 0.0}, dtv(0.0),
+    neighbor_build_count(0)
 {
   if (narg < 5) utils::missing_cmd_args(FLERR, "fix sph/wall", error);
   restart_global = 1;    // a moving wall's plane is state
@@ -99,12 +98,6 @@ FixSPHWall::FixSPHWall(LAMMPS *lmp, int narg, char **arg) :
       if (!(stiffness_given > 0.0) || !std::isfinite(stiffness_given))
         error->all(FLERR, "Fix sph/wall: shear_stiffness {} must be > 0", arg[iarg + 1]);
       iarg += 2;
-    } else if (strcmp(arg[iarg], "tensile_strength") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix sph/wall tensile_strength", error);
-      interface_tension = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!(interface_tension > 0.0) || !std::isfinite(interface_tension))
-        error->all(FLERR, "Fix sph/wall: tensile_strength {} must be > 0", arg[iarg + 1]);
-      iarg += 2;
     } else {
       error->all(FLERR, "Fix sph/wall: unknown keyword {}", arg[iarg]);
     }
@@ -113,19 +106,13 @@ FixSPHWall::FixSPHWall(LAMMPS *lmp, int narg, char **arg) :
     error->all(FLERR,
                "Fix sph/wall: shear_stiffness needs shear_strength: a bonded base has "
                "no interface of its own");
-  if (interface_tension > 0.0 && !slips())
-    error->all(FLERR,
-               "Fix sph/wall: tensile_strength needs shear_strength: a bonded base is as "
-               "strong as the soil");
 
   if (slips()) {
-    // the anchors (and broken bonds) are per-atom state: they move with the atoms and go
-    // into restart files; pair sph/solid reads the broken bonds of ghosts too
+    // the anchors are per-atom state: they move with the atoms and go into restart files
     restart_peratom = 1;
     create_attribute = 1;
-    if (interface_tension > 0.0) comm_forward = 1;
     vector_flag = 1;
-    size_vector = interface_tension > 0.0 ? 4 : 3;
+    size_vector = 3;
     global_freq = 1;
     extvector = 0;
     FixSPHWall::grow_arrays(atom->nmax);
@@ -142,7 +129,6 @@ FixSPHWall::~FixSPHWall()
     atom->delete_callback(id, Atom::GROW);
     atom->delete_callback(id, Atom::RESTART);
     memory->destroy(anchor);
-    memory->destroy(broken);
   }
 }
 
@@ -150,9 +136,7 @@ FixSPHWall::~FixSPHWall()
 
 int FixSPHWall::setmask()
 {
-  int mask = INITIAL_INTEGRATE | POST_NEIGHBOR | MIN_POST_NEIGHBOR | POST_FORCE;
-  if (interface_tension > 0.0) mask |= PRE_FORCE;
-  return mask;
+  return INITIAL_INTEGRATE | POST_NEIGHBOR | MIN_POST_NEIGHBOR | POST_FORCE;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -162,7 +146,7 @@ void FixSPHWall::init()
   dtv = update->dt;
   if (!atom->style_match("sph/solid"))
     error->all(FLERR, "Fix sph/wall requires atom_style sph/solid");
-  pair = dynamic_cast<PairSPHSolid *>(force->pair_match("^sph/solid", 0));
+  const auto *pair = dynamic_cast<PairSPHSolid *>(force->pair_match("^sph/solid", 0));
   if (!pair) error->all(FLERR, "Fix sph/wall requires pair_style sph/solid");
 
   material_groupbits = 0;
@@ -239,20 +223,6 @@ void FixSPHWall::setup(int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   the ghosts' broken bonds, for the pair's wall sums of this step
-------------------------------------------------------------------------- */
-
-void FixSPHWall::setup_pre_force(int vflag)
-{
-  pre_force(vflag);
-}
-
-void FixSPHWall::pre_force(int /*vflag*/)
-{
-  comm->forward_comm(this);
-}
-
-/* ----------------------------------------------------------------------
    virtual particles move rigidly with the wall
 ------------------------------------------------------------------------- */
 
@@ -289,7 +259,7 @@ void FixSPHWall::post_force(int /*vflag*/)
   const imageint *image = atom->image;
   const double contact = CONTACT_DEPTH * spacing, inv_spacing = 1.0 / spacing;
   const double gap = CONTACT_GAP * spacing;
-  double held = 0.0, slipping = 0.0, traction_sum = 0.0, broken_count = 0.0;
+  double held = 0.0, slipping = 0.0, traction_sum = 0.0;
 
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & material_groupbits)) continue;
@@ -299,16 +269,8 @@ void FixSPHWall::post_force(int /*vflag*/)
     f[i][axis] +=
         side * area * SPHSoil::contact_pressure(distance, gap, contact_stiffness[type[i]]);
     if (!slips()) continue;
-    if (broken && !(broken[i] > 0.0) && distance < contact) {
-      // the normal stress the particle carries is the traction across the plane under it
-      // (Voigt order: xx, yy, zz first)
-      double carried[6];
-      pair->carried_stress(i, carried);
-      if (carried[axis] > interface_tension) broken[i] = 1.0;
-    }
-    if (broken && broken[i] > 0.0) broken_count += 1.0;
-    if (!(distance < contact) || (broken && broken[i] > 0.0)) {
-      release_anchors(i, i + 1);    // lifted off or broken: it lets go
+    if (!(distance < contact)) {
+      release_anchors(i, i + 1);    // lifted off: it lets go
       continue;
     }
     double *held_at = anchor[i];
@@ -332,7 +294,6 @@ void FixSPHWall::post_force(int /*vflag*/)
   held_local[0] = held;
   held_local[1] = slipping;
   held_local[2] = traction_sum;
-  held_local[3] = broken_count;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -357,14 +318,13 @@ void FixSPHWall::hold_virtual_particles()
 
 /* ----------------------------------------------------------------------
    1: particles the interface holds, 2: how many of them slip, 3: their mean
-   traction (pressure units), 4 (with a tensile strength): particles whose
-   bond broke in tension
+   traction (pressure units)
 ------------------------------------------------------------------------- */
 
 double FixSPHWall::compute_vector(int n)
 {
-  double all[4];
-  MPI_Allreduce(held_local, all, 4, MPI_DOUBLE, MPI_SUM, world);
+  double all[3];
+  MPI_Allreduce(held_local, all, 3, MPI_DOUBLE, MPI_SUM, world);
   if (n == 2) return all[0] > 0.0 ? all[2] / all[0] : 0.0;
   return all[n];
 }
@@ -398,12 +358,7 @@ void FixSPHWall::release_anchors(int from, int to)
 void FixSPHWall::grow_arrays(int nmax)
 {
   memory->grow(anchor, nmax, 3, "sph/wall:anchor");
-  if (interface_tension > 0.0) memory->grow(broken, nmax, "sph/wall:broken");
-  if (nmax > anchor_rows) {
-    release_anchors(anchor_rows, nmax);
-    if (broken)
-      for (int i = anchor_rows; i < nmax; i++) broken[i] = 0.0;
-  }
+  if (nmax > anchor_rows) release_anchors(anchor_rows, nmax);
   anchor_rows = nmax;
 }
 
@@ -412,7 +367,6 @@ void FixSPHWall::grow_arrays(int nmax)
 void FixSPHWall::set_arrays(int i)
 {
   release_anchors(i, i + 1);
-  if (broken) broken[i] = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -420,22 +374,6 @@ void FixSPHWall::set_arrays(int i)
 void FixSPHWall::copy_arrays(int i, int j, int /*delflag*/)
 {
   for (int k = 0; k < 3; k++) anchor[j][k] = anchor[i][k];
-  if (broken) broken[j] = broken[i];
-}
-
-/* ---------------------------------------------------------------------- */
-
-int FixSPHWall::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
-{
-  for (int k = 0; k < n; k++) buf[k] = broken[list[k]];
-  return n;
-}
-
-/* ---------------------------------------------------------------------- */
-
-void FixSPHWall::unpack_forward_comm(int n, int first, double *buf)
-{
-  for (int k = 0; k < n; k++) broken[first + k] = buf[k];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -443,9 +381,7 @@ void FixSPHWall::unpack_forward_comm(int n, int first, double *buf)
 int FixSPHWall::pack_exchange(int i, double *buf)
 {
   for (int k = 0; k < 3; k++) buf[k] = anchor[i][k];
-  if (!broken) return 3;
-  buf[3] = broken[i];
-  return 4;
+  return 3;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -453,9 +389,7 @@ int FixSPHWall::pack_exchange(int i, double *buf)
 int FixSPHWall::unpack_exchange(int nlocal, double *buf)
 {
   for (int k = 0; k < 3; k++) anchor[nlocal][k] = buf[k];
-  if (!broken) return 3;
-  broken[nlocal] = buf[3];
-  return 4;
+  return 3;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -463,11 +397,9 @@ int FixSPHWall::unpack_exchange(int nlocal, double *buf)
 int FixSPHWall::pack_restart(int i, double *buf)
 {
   // buf[0] is the count, the way every fix's per-atom restart data is laid out
-  const int count = size_restart(0);
-  buf[0] = count;
+  buf[0] = 4;
   for (int k = 0; k < 3; k++) buf[1 + k] = anchor[i][k];
-  if (broken) buf[4] = broken[i];
-  return count;
+  return 4;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -479,27 +411,25 @@ void FixSPHWall::unpack_restart(int nlocal, int nth)
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
   m++;
   for (int k = 0; k < 3; k++) anchor[nlocal][k] = extra[nlocal][m++];
-  if (broken) broken[nlocal] = extra[nlocal][m];
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixSPHWall::maxsize_restart()
 {
-  return size_restart(0);
+  return 4;
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixSPHWall::size_restart(int /*nlocal*/)
 {
-  return broken ? 5 : 4;
+  return 4;
 }
 
 /* ---------------------------------------------------------------------- */
 
 double FixSPHWall::memory_usage()
 {
-  return (anchor ? 3.0 : 0.0) * atom->nmax * sizeof(double) +
-      (broken ? 1.0 : 0.0) * atom->nmax * sizeof(double);
+  return anchor ? 3.0 * atom->nmax * sizeof(double) : 0.0;
 }

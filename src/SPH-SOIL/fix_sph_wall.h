@@ -26,8 +26,6 @@ class FixSPHWall : public Fix {
   int setmask() override;
   void init() override;
   void setup(int) override;
-  void setup_pre_force(int) override;
-  void pre_force(int) override;
   void setup_post_neighbor() override { neighbor_build_count++; }
   void post_neighbor() override { neighbor_build_count++; }
   void min_post_neighbor() override { neighbor_build_count++; }
@@ -40,8 +38,6 @@ class FixSPHWall : public Fix {
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
   void set_arrays(int) override;
-  int pack_forward_comm(int, int *, double *, int, int *) override;
-  void unpack_forward_comm(int, int, double *) override;
   int pack_exchange(int, double *) override;
   int unpack_exchange(int, double *) override;
   int pack_restart(int, double *) override;
@@ -60,11 +56,6 @@ class FixSPHWall : public Fix {
   // the interface holds the particles on it by its own traction, which slips at its shear
   // strength; false: the base is bonded
   bool slips() const { return interface_shear > 0.0; }
-  // whether the interface under atom i (local or ghost) has broken in tension: it then
-  // carries compression only
-  bool bond_broken(int i) const { return broken && broken[i] > 0.0; }
-  // the speed of a particle of velocity v away from the plane, relative to the wall
-  double speed_off_plane(const double *v) const { return side * (v[axis] - wall_velocity[axis]); }
   // neighbour builds since the fix was made, counted after each build of every run, rerun
   // or minimization (neighbor->ncalls starts again from 0 at each setup): pair sph/solid
   // takes its wall pairs from the list again after each
@@ -77,19 +68,15 @@ class FixSPHWall : public Fix {
   double wall_velocity[3];
   double max_beta;
   double interface_shear;
-  double interface_tension;                 // tensile strength of the interface, 0: the soil's
   double stiffness_given;                   // k of the shear_stiffness keyword, 0: 2 G / dp
   std::vector<double> stiffness;            // per type, k of the interface (pressure / length)
   std::vector<double> contact_stiffness;    // per type, the plane's normal penalty
   double spacing;                           // dp of pair sph/solid
   int material_groupbits;                   // the particles the interface can hold
-  class PairSPHSolid *pair;
-  double **anchor;    // per atom, where the interface holds it (NaN: nowhere)
-  double *broken;     // per atom, 1 where the interface broke in tension (nullptr: it cannot)
-  int anchor_rows;    // rows of anchor (and broken) allocated
-  // this rank's particles held and slipping, the sum of their tractions' magnitudes, and
-  // its particles whose bond broke in tension
-  double held_local[4];
+  double **anchor;                          // per atom, where the interface holds it (NaN: nowhere)
+  int anchor_rows;                          // rows of anchor allocated
+  // this rank's particles held and slipping, and the sum of their tractions' magnitudes
+  double held_local[3];
   double dtv;
   bigint neighbor_build_count;
 

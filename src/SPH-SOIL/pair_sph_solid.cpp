@@ -645,8 +645,6 @@ void PairSPHSolid::wall_velocity_difference(int a, const FixSPHWall *wall, doubl
   if (wall->slips())
     for (int k = 0; k < 3; k++)
       if (k != wall->normal_axis()) dv[k] = 0.0;
-  // a bond broken in tension holds no particle that moves off the plane
-  if (wall->bond_broken(a) && wall->speed_off_plane(va) > 0.0) dv[wall->normal_axis()] = 0.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -1407,31 +1405,21 @@ void PairSPHSolid::tally_strain_energy()
 }
 
 /* ----------------------------------------------------------------------
-   the stress of local atom i that its damage leaves: the fixed split's, or
-   the rotating split's tension degraded by d
-------------------------------------------------------------------------- */
-
-void PairSPHSolid::carried_stress(int i, double carried[6]) const
-{
-  const FixSPHDamage *fixed_cracks = fixed_crack_owner(i);
-  const double d = effective_stress_flag ? atom->damage[i] : 0.0;
-  if (fixed_cracks)
-    fixed_cracks->carried_stress(i, carried);
-  else if (domain->dimension == 2)
-    degrade_tension<2>(atom->smd_stress[i], d, carried);
-  else
-    degrade_tension<3>(atom->smd_stress[i], d, carried);
-}
-
-/* ----------------------------------------------------------------------
    elastic energy of local atom i: what it gives back unloading at its present damage
 ------------------------------------------------------------------------- */
 
 double PairSPHSolid::strain_energy(int i) const
 {
   const ElasticMaterial &m = materials[atom->type[i]];
+  const double d = effective_stress_flag ? atom->damage[i] : 0.0;
   double carried[6];
-  carried_stress(i, carried);
+  const FixSPHDamage *fixed_cracks = fixed_crack_owner(i);
+  if (fixed_cracks)
+    fixed_cracks->carried_stress(i, carried);
+  else if (domain->dimension == 2)
+    degrade_tension<2>(atom->smd_stress[i], d, carried);
+  else
+    degrade_tension<3>(atom->smd_stress[i], d, carried);
   // per current volume: the stress is Cauchy's, whose power sigma:D is per current volume
   return atom->rmass[i] / atom->rho[i] *
       stress_work_density(carried, atom->smd_stress[i], m.bulk_modulus(), m.shear_modulus());
@@ -1697,9 +1685,6 @@ void PairSPHSolid::wall_forces(int from, int to, double **f, void *tally_context
           mirrored[PTERM + 3 * n + c] = mirrored[PTERM + 3 * c + n] = 0.0;
           mirrored[RTERM + voigt[n][c]] = 0.0;
         }
-      // nor does a bond broken in tension pass on the tension across the plane
-      if (wall->bond_broken(a) && mirrored[PTERM + 4 * n] > 0.0)
-        mirrored[PTERM + 4 * n] = mirrored[RTERM + voigt[n][n]] = 0.0;
       terms = mirrored;
     }
 

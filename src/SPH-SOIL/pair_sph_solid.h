@@ -72,8 +72,6 @@ class PairSPHSolid : public Pair {
   double particle_spacing() const { return spacing; }
   double max_sound_speed() const;
   double strain_energy(int i) const;    // of local atom i, what it gives back unloading
-  // the stress local atom i carries at its damage (Voigt order), which its neighbours feel
-  void carried_stress(int i, double carried[6]) const;
   // kinetic over strain energy of a group (all ranks), the measure of how quasi-static a run
   // is; a group that moves with no strain energy counts as 'moving' (returned); with a
   // reference velocity per local atom, the kinetic energy of the departure from it

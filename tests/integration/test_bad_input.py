@@ -222,11 +222,6 @@ CASES = {
     "wall missing coordinate": (dict(extra="fix w all sph/wall zlo"), r"Illegal fix sph/wall command: missing argument"),
     "wall stiffness without strength": (dict(extra="fix w all sph/wall zlo 0.0 shear_stiffness 1e9"),
                                         r"Fix sph/wall: shear_stiffness needs shear_strength"),
-    "wall tension without strength": (dict(extra="fix w all sph/wall zlo 0.0 tensile_strength 100"),
-                                      r"Fix sph/wall: tensile_strength needs shear_strength"),
-    "wall tension not positive": (dict(extra="fix w all sph/wall zlo 0.0 shear_strength 100 "
-                                             "tensile_strength -1"),
-                                  r"Fix sph/wall: tensile_strength -1 must be > 0"),
     # fix sph/moisture
     "moisture without field": (dict(extra="fix dry all sph/moisture diffusivity * 1e-8 dt 1"),
                                r"Fix sph/moisture: the water content is required \('field d_name'\)"),

@@ -24,24 +24,23 @@ MORE = "compute more soil property/atom rho sxy syz sxz\n"
 
 
 def continued_in_one_process(lmp_run, tau, law, ratio, steady, smooth, taper, hourglass, nprocs,
-                             split, tension):
+                             split):
     """The reference: two run commands in one process (on nprocs ranks), the second with the
     same setup a restart gets (re-neighbouring, re-sorting, forces recomputed)."""
     text = MOULD_2D + f"run             {HALF}\n" + MORE + STATE + f"run             {HALF}\n"
     settings = {**SETTINGS, "tau": tau, "law": law, "control": ratio, "steady": steady,
                 "smooth": smooth, "taper": taper, "hourglass": hourglass, "split": split,
-                "retention": 0, "tension": tension}
+                "retention": 0}
     lmp_run.script(text, name="in.reference", variables=settings, log="log.reference",
                    nprocs=nprocs)
     return last_state(lmp_run.workdir / "final.dump"), shrinkage(lmp_run.workdir / "log.reference")
 
 
-def restarted(lmp_run, tau, law, ratio, steady, smooth, taper, hourglass, nprocs, split,
-              tension):
+def restarted(lmp_run, tau, law, ratio, steady, smooth, taper, hourglass, nprocs, split):
     first = MOULD_2D + f"run             {HALF}\nwrite_restart   half.restart\n"
     settings = {**SETTINGS, "tau": tau, "law": law, "control": ratio, "steady": steady,
                 "smooth": smooth, "taper": taper, "hourglass": hourglass, "split": split,
-                "retention": 0, "tension": tension}
+                "retention": 0}
     lmp_run.script(first, name="in.first", variables=settings, log="log.first", nprocs=nprocs)
     # the second half: geometry, atoms, pair style and the fixes' state come from the file;
     # the fixes are given again under their IDs, which hands them their saved state
@@ -52,8 +51,7 @@ def restarted(lmp_run, tau, law, ratio, steady, smooth, taper, hourglass, nprocs
              # neighbour settings are not in restart files: the same as the first half
              "neighbor 1.5e-4 bin", "neigh_modify every 1 delay 0 check yes",
              "fix integrate soil sph/solid",
-             "fix base base sph/wall ylo 0.0" + (f" shear_strength {tau}" if tau else "")
-             + (f" tensile_strength {tension}" if tension else ""),
+             "fix base base sph/wall ylo 0.0" + (f" shear_strength {tau}" if tau else ""),
              "fix dry soil sph/shrink ramp time ${ramp} strain ${strain} rule ${rule} "
              f"taper {taper} control kinetic {ratio} law {law}"
              + (f" steady {steady}" if steady else "")
@@ -92,22 +90,18 @@ def shrinkage(log):
 # example's drying); nprocs: on 2 ranks each rank but the first takes the pair's, the wall's and
 # the fixes' global state from rank 0's broadcasts, which one rank never exercises; split: under
 # fixed, fix sph/damage's per-atom crack frames, which the restart file holds and the atoms
-# carry from rank to rank; tension: the interface's tensile strength, under which the base
-# has begun to let go from its ends at the restart (22 of 200 bonds broken at step 1,000, all
-# by 1,600), the broken bonds per-atom state the file holds and the ghosts are sent
-@pytest.mark.parametrize("tau, law, ratio, steady, smooth, taper, hourglass, nprocs, split, "
-                         "tension",
-                         [(0, "hold", 0.01, 0, 0, 0, 0, 1, "rotating", 0),
-                          (500, "scale", 0.001, 0, 0, 0, 0, 1, "rotating", 0),
-                          (500, "scale", 0.001, 0.001, 0, 0, 0.3, 1, "rotating", 0),
-                          (500, "hold", 0.05, 0.001, 5e-4, 0, 0.3, 1, "rotating", 0),
-                          (500, "scale", 0.01, 0, 0, 0.004, 0, 1, "rotating", 0),
-                          (500, "scale", 0.001, 0.001, 0, 0, 0.3, 2, "rotating", 0),
-                          (500, "scale", 0.001, 0.001, 5e-4, 0, 0.3, 2, "fixed", 0),
-                          (500, "scale", 0.001, 0.001, 5e-4, 0, 0.3, 2, "fixed", 300)])
+# carry from rank to rank
+@pytest.mark.parametrize("tau, law, ratio, steady, smooth, taper, hourglass, nprocs, split",
+                         [(0, "hold", 0.01, 0, 0, 0, 0, 1, "rotating"),
+                          (500, "scale", 0.001, 0, 0, 0, 0, 1, "rotating"),
+                          (500, "scale", 0.001, 0.001, 0, 0, 0.3, 1, "rotating"),
+                          (500, "hold", 0.05, 0.001, 5e-4, 0, 0.3, 1, "rotating"),
+                          (500, "scale", 0.01, 0, 0, 0.004, 0, 1, "rotating"),
+                          (500, "scale", 0.001, 0.001, 0, 0, 0.3, 2, "rotating"),
+                          (500, "scale", 0.001, 0.001, 5e-4, 0, 0.3, 2, "fixed")])
 def test_restart_continues_bitwise(lmp_run, tau, law, ratio, steady, smooth, taper, hourglass,
-                                   nprocs, split, tension):
-    settings = (tau, law, ratio, steady, smooth, taper, hourglass, nprocs, split, tension)
+                                   nprocs, split):
+    settings = (tau, law, ratio, steady, smooth, taper, hourglass, nprocs, split)
     reference, reference_shrinkage = continued_in_one_process(lmp_run, *settings)
     continued, continued_shrinkage = restarted(lmp_run, *settings)
     assert reference["c_props[1]"].sum() > 0, "the run should have damaged particles"
